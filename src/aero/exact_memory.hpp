@@ -1,0 +1,90 @@
+// Exact, infinite-memory convolution of an indicial function with a sampled input.
+//
+// The response of Phi to an input history x(s) (MODEL.md) is
+//
+//     (Phi ⊛ x)(s) = Phi(0) x(s) + sum_j y_j(s),
+//     y_j(s) = ∫_0^∞ a_j b_j e^{-b_j σ} x(s - σ) dσ,
+//
+// and each memory term obeys the first-order ODE  dy_j/ds = -b_j y_j + a_j b_j x(s).
+//
+// Recursive update.  Over one step [s0, s0 + h], with u = (s - s0)/h and z = b_j h, variation of
+// constants gives exactly
+//
+//     y_j(s0 + h) = e y_j(s0) + a_j ∫_0^1 z e^{-z (1 - u)} x(s0 + u h) du,     e = e^{-z}.
+//
+// The input is known at the samples only; choose how it runs between them and integrate that
+// exactly.  With the moments  M_m(z) = z ∫_0^1 e^{-z(1-u)} u^m du  (M_0 = 1 - e, and by parts
+// M_m = 1 - (m/z) M_{m-1}):
+//
+//  - piecewise linear, x = x0 (1 - u) + x1 u:
+//        y_j(s0 + h) = e y_j(s0) + a_j [ (M_0 - M_1) x0 + M_1 x1 ]
+//    (M_1 = 1 - g with g = (1 - e)/z: the weights are a (g - e) and a (1 - g)).  Exact for input
+//    that is linear between samples; z -> ∞ gives y = a x1, z -> 0 the trapezoidal rule.
+//  - piecewise quadratic through the previous sample too (x_p at u = -r, r = h_prev / h):
+//        weight of x_p = (M_2 - M_1) / (r (r + 1))
+//        weight of x0  = (r M_0 + (1 - r) M_1 - M_2) / r
+//        weight of x1  = (M_2 + r M_1) / (1 + r)
+//    (integrating the Lagrange polynomials through u = -r, 0, 1 against the moments).  Exact for
+//    quadratic input, error O(h^3) instead of O(h^2): at ds = 0.1 and k = 1 Akashi's Phi_Lh, whose
+//    fast term a = -11.652 nearly cancels its slow part, errs 3.4e-3 rad in phase with linear
+//    input and 1.2e-4 rad with quadratic.  The default.
+//
+// Either way: O(terms) per step, the whole history kept (no truncation at s_L as in the thesis'
+// eq. 6.3), any step h (steps may vary: the weights take h and h_prev from the time stamps).
+// b_j = 0 gives zero weights: a constant term has no memory.  For small z the moments cancel in
+// the recurrence, so they come from their series  M_m = z m! sum_n (-z)^n / (n + m + 1)!.
+#pragma once
+
+#include <array>
+
+#include "aero/indicial_function.hpp"
+
+namespace windloads::aero {
+
+enum class InputInterpolation { linear, quadratic };
+
+// Update weights of one exponential term for one step (a_j folded in).
+struct ExponentialStepWeights {
+    double decay = 1.0;            // e^{-b h}
+    double weight_previous = 0.0;  // multiplies the sample before the start of the step (quadratic)
+    double weight_old = 0.0;       // multiplies the sample at the start of the step
+    double weight_new = 0.0;       // multiplies the sample at the end of the step
+};
+
+// previous_step <= 0 (no earlier sample) or linear interpolation: the linear weights.
+ExponentialStepWeights exponential_step_weights(const ExponentialTerm& term, double step, double previous_step,
+                                                InputInterpolation interpolation);
+
+// The weights of every term of one function for one step.
+using StepWeights = std::array<ExponentialStepWeights, kMaxExponentialTerms>;
+StepWeights step_weights(const IndicialFunction& phi, double step, double previous_step,
+                         InputInterpolation interpolation);
+
+// Memory of one indicial function: the y_j of its terms and the last two input samples.
+// Plain value: copying it is a checkpoint, assigning it a rollback.
+struct ExactMemory {
+    std::array<double, kMaxExponentialTerms> y{};
+    double last_input = 0.0;
+    double previous_input = 0.0;
+};
+
+// Advances the memory from its last sample to x_new over a step with the given weights.
+inline void advance(const IndicialFunction& phi, const StepWeights& weights, ExactMemory& memory, double x_new) {
+    for (int j = 0; j < phi.term_count(); ++j) {
+        const auto& w = weights[static_cast<std::size_t>(j)];
+        auto& y = memory.y[static_cast<std::size_t>(j)];
+        y = w.decay * y + w.weight_previous * memory.previous_input + w.weight_old * memory.last_input +
+            w.weight_new * x_new;
+    }
+    memory.previous_input = memory.last_input;
+    memory.last_input = x_new;
+}
+
+// (Phi ⊛ x)(s) for a memory already advanced to the current sample x.
+inline double response(const IndicialFunction& phi, const ExactMemory& memory) {
+    double r = phi.initial_value() * memory.last_input;
+    for (int j = 0; j < phi.term_count(); ++j) r += memory.y[static_cast<std::size_t>(j)];
+    return r;
+}
+
+}  // namespace windloads::aero

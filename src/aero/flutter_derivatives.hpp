@@ -1,0 +1,25 @@
+// Equivalent flutter derivatives of the indicial model (MODEL.md; thesis 4.f.2 with the sign of
+// H4* as in its eq. 5.21, not 5.22).  With K = 2k = B omega / U:
+//
+//     K   (H1* - i H4*) = C_L' T_Lh(k)        K^2 (H3* + i H2*) = C_L' T_La(k)
+//     K   (A1* - i A4*) = C_M' T_Mh(k)        K^2 (A3* + i A2*) = C_M' T_Ma(k)
+//
+// so that L = q B [K H1* hdot/U + K H2* B alphadot/U + K^2 H3* alpha + K^2 H4* h/B] and the same
+// for M with A* and q B^2 (Scanlan's form, lift positive down, h positive down).
+#pragma once
+
+#include <array>
+
+#include "aero/deck.hpp"
+
+namespace windloads::aero {
+
+struct FlutterDerivatives {
+    double reduced_frequency = 0.0;  // k = omega B / (2U)
+    std::array<double, 4> H{};       // H1*..H4*  (H[0] is H1*)
+    std::array<double, 4> A{};       // A1*..A4*
+};
+
+FlutterDerivatives equivalent_flutter_derivatives(const DeckAerodynamics& deck, double reduced_frequency);
+
+}  // namespace windloads::aero

@@ -1,0 +1,149 @@
+// Wind loads on one deck section in the time domain (MODEL.md "Loads on one section").
+//
+//   quasi-static   D0 = q B C_D(a_s),  L0 = q B C_L(a_s),  M0 = q B^2 C_M(a_s)
+//   self-excited   L_se = q B C_L' [Phi_La ⊛ (alpha - a_s) + Phi_Lh ⊛ hdot/U]       (thesis 5.10)
+//                  M_se = q B^2 C_M' [Phi_Ma ⊛ (alpha - a_s) + Phi_Mh ⊛ hdot/U]
+//   buffeting      L_b  = q B C_L' Phi_Lh ⊛ w/U   (Wagner-type, eq. 5.13; or psi_Lw ⊛ w/U)
+//                  M_b  = q B^2 C_M' Phi_Mh ⊛ w/U (or psi_Mw ⊛ w/U)
+//                  plus the quasi-steady gust terms (linearised relative wind, Scanlan):
+//                  D_b += q B [2 C_D u/U + (C_D' + C_L) w/U],  L_b += q B [2 C_L u/U - C_D w/U],
+//                  M_b += q B^2 2 C_M u/U
+//
+// Sign convention (Scanlan): h positive down, alpha nose-up, w positive up, u downwind; drag
+// downwind, lift positive down, moment nose-up.  hdot > 0 and w > 0 both make the air come from
+// below, hence the common input (hdot + w)/U.
+//
+// The whole state is the plain value SectionState: a trial is a step on a copy, a checkpoint is a
+// copy, a rollback is an assignment.  The model itself holds only parameters and is immutable.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "aero/deck.hpp"
+#include "aero/exact_memory.hpp"
+#include "aero/truncated_sum.hpp"
+
+namespace windloads::aero {
+
+enum class MemoryScheme {
+    exact,       // recursive update, infinite memory (exact_memory.hpp)
+    thesis_sum,  // rectangle sum over the last s_L (thesis eq. 6.3), fixed step, reference only
+};
+
+enum class GustAdmittance {
+    wagner_type,   // w/U through Phi_Lh, Phi_Mh (thesis eq. 5.13), the default
+    kussner_type,  // w/U through the deck's psi_Lw, psi_Mw
+};
+
+struct ThesisSchemeSettings {
+    double step = 0.01;           // ds, the only step the scheme accepts
+    double memory_length = 20.0;  // s_L
+    KernelEvaluation kernel = KernelEvaluation::tabulated;
+};
+
+struct SectionParameters {
+    DeckAerodynamics deck;
+    double mean_wind_speed = 20.0;   // U [m/s]
+    double air_density = 1.225;      // rho [kg/m^3]
+    double static_angle = 0.0;       // alpha_s [rad], the mean deck rotation
+    double influence_length = 1.0;   // spanwise length the section stands for [m]
+    GustAdmittance gust_admittance = GustAdmittance::wagner_type;
+    bool along_wind_gust_terms = true;     // the 2 C u/U terms
+    bool vertical_gust_drag_terms = true;  // (C_D' + C_L) w/U in drag, -C_D w/U in lift
+    MemoryScheme scheme = MemoryScheme::exact;
+    InputInterpolation interpolation = InputInterpolation::quadratic;  // exact scheme, exact_memory.hpp
+    ThesisSchemeSettings thesis;
+};
+
+// One sample of the motion and of the gust at the section.
+struct SectionInput {
+    double time = 0.0;      // t [s]
+    double h = 0.0;         // vertical displacement [m], positive down
+    double hdot = 0.0;      // [m/s], positive down
+    double alpha = 0.0;     // rotation [rad], nose-up (total, alpha_s included)
+    double alphadot = 0.0;  // [rad/s]; the indicial model takes alpha's history, this is checked only
+    double u = 0.0;         // along-wind gust [m/s], downwind
+    double w = 0.0;         // vertical gust [m/s], positive up
+};
+
+struct LoadVector {
+    double drag = 0.0;    // [N/m], downwind
+    double lift = 0.0;    // [N/m], positive down
+    double moment = 0.0;  // [N m/m], nose-up
+};
+LoadVector operator+(const LoadVector& a, const LoadVector& b);
+LoadVector operator*(double factor, const LoadVector& v);
+
+namespace status {
+constexpr std::uint32_t angle_outside_validity = 1u << 0;  // load computed, theory not valid there
+constexpr std::uint32_t non_finite_input = 1u << 1;        // load invalid, state untouched
+constexpr std::uint32_t time_not_increasing = 1u << 2;     // load invalid, state untouched
+constexpr std::uint32_t step_not_supported = 1u << 3;      // thesis scheme: step != its ds
+constexpr std::uint32_t invalid_mask = non_finite_input | time_not_increasing | step_not_supported;
+}  // namespace status
+
+struct SectionLoads {
+    LoadVector quasi_static;  // per unit span
+    LoadVector self_excited;
+    LoadVector buffeting;
+    LoadVector total;
+    LoadVector nodal;        // total times the influence length [N], [N m]
+    double effective_angle = 0.0;  // alpha + (hdot + w)/U [rad]
+    std::uint32_t status = 0;
+    bool valid() const { return (status & status::invalid_mask) == 0; }
+};
+
+// Memory channels: one indicial convolution each, so that each part can be reported alone.
+enum Channel : std::size_t {
+    lift_from_alpha, lift_from_heave, moment_from_alpha, moment_from_heave, lift_from_gust, moment_from_gust,
+    channel_count
+};
+
+struct SectionState {
+    bool started = false;
+    std::int64_t steps = 0;  // samples committed
+    double time = 0.0;       // time of the last committed sample [s]
+    std::array<ExactMemory, channel_count> memory{};
+    double last_step = 0.0;  // ds of the last committed step (0 before the second sample)
+    // Exact scheme: weights for the step sizes (ds, previous ds) they were made for, reused
+    // while the steps do not change.
+    double weights_step = -1.0;
+    double weights_previous_step = -1.0;
+    std::array<StepWeights, channel_count> weights{};
+    TruncatedHistory history;  // thesis scheme only; empty otherwise
+};
+
+class SectionModel {
+public:
+    // Throws std::invalid_argument for inconsistent parameters (U <= 0, rho <= 0, Küssner-type
+    // admittance without the deck's psi functions, ...).
+    explicit SectionModel(SectionParameters parameters);
+
+    const SectionParameters& parameters() const { return p_; }
+    SectionState initial_state() const { return SectionState{}; }
+
+    // Commits one sample: advances the state and returns the loads.  An invalid sample (see
+    // status::invalid_mask) leaves the state untouched and returns NaN loads with the flag set.
+    SectionLoads step(SectionState& state, const SectionInput& input) const;
+    // The loads the sample would give, without changing the state.
+    SectionLoads trial(const SectionState& state, const SectionInput& input) const;
+
+    double dynamic_pressure() const { return q_; }
+    // ds = 2 U dt / B
+    double dimensionless_time(double seconds) const { return 2.0 * p_.mean_wind_speed * seconds / p_.deck.width; }
+    const IndicialFunction& channel_function(Channel c) const { return functions_[c]; }
+
+private:
+    std::array<double, channel_count> channel_inputs(const SectionInput& in) const;
+    SectionLoads assemble(const SectionInput& in, const std::array<double, channel_count>& r,
+                          std::uint32_t flags) const;
+
+    SectionParameters p_;
+    double q_;
+    std::array<IndicialFunction, channel_count> functions_;
+    AeroCoefficients static_at_rest_, static_slopes_;  // at alpha_s
+    TruncatedSumKernel thesis_kernel_;
+};
+
+}  // namespace windloads::aero

@@ -1,0 +1,128 @@
+#include "config/deck_loader.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace windloads::config {
+
+namespace {
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+aero::IndicialFunction read_function(MapReader& functions, const std::string& key) {
+    const YAML::Node at = functions.required(key);
+    MapReader m(at, functions.file(), functions.key_path(key));
+    const YAML::Node a_node = m.required("a");
+    const YAML::Node b_node = m.required("b");
+    const auto a = to_numbers(a_node, m, "a");
+    const auto b = to_numbers(b_node, m, "b");
+    m.finish();
+    if (a.empty() || a.size() > static_cast<std::size_t>(aero::kMaxExponentialTerms)) {
+        m.fail(a_node, "a", "needs 1 to 4 exponential terms, got " + std::to_string(a.size()));
+    }
+    if (b.size() != a.size()) {
+        m.fail(b_node, "b", "needs as many values as a (" + std::to_string(a.size()) + "), got " + std::to_string(b.size()));
+    }
+    std::vector<aero::ExponentialTerm> terms;
+    for (std::size_t j = 0; j < a.size(); ++j) {
+        if (b[j] < 0.0) m.fail(b_node[j], "b[" + std::to_string(j) + "]", "must be >= 0, got " + std::to_string(b[j]));
+        terms.push_back({a[j], b[j]});
+    }
+    return aero::IndicialFunction(terms);
+}
+
+aero::StaticCoefficients read_static(MapReader s) {
+    s.optional("assumption");  // free text: what the numbers rest on
+    const bool has_polynomial = s.has("polynomial");
+    const bool has_table = s.has("table");
+    if (has_polynomial == has_table) s.fail(YAML::Node(), "", "give exactly one of 'polynomial' or 'table'");
+
+    double lo = 0.0, hi = 0.0;
+    bool range_given = false;
+    if (s.has("valid_range_deg")) {
+        const YAML::Node range_node = s.required("valid_range_deg");
+        const auto range = to_numbers(range_node, s, "valid_range_deg");
+        if (range.size() != 2 || !(range[0] < range[1])) {
+            s.fail(range_node, "valid_range_deg", "expected [min, max] with min < max, in degrees");
+        }
+        lo = range[0] * kDegree;
+        hi = range[1] * kDegree;
+        range_given = true;
+    }
+
+    auto curve = [&](MapReader& m, const std::string& key) {
+        const YAML::Node n = m.required(key);
+        const auto c = to_numbers(n, m, key);
+        if (c.empty() || c.size() > 8) m.fail(n, key, "needs 1 to 8 coefficients (degree <= 7, radians)");
+        return aero::CoefficientCurve::polynomial(c);
+    };
+
+    if (has_polynomial) {
+        MapReader p = s.map("polynomial");
+        auto drag = curve(p, "drag");
+        auto lift = curve(p, "lift");
+        auto moment = curve(p, "moment");
+        p.finish();
+        if (!range_given) s.fail(YAML::Node(), "", "missing key 'valid_range_deg' (the range the polynomial holds on)");
+        s.finish();
+        return aero::StaticCoefficients(std::move(drag), std::move(lift), std::move(moment), lo, hi);
+    }
+
+    const YAML::Node table = s.required("table");
+    if (!table.IsSequence() || table.size() < 2) s.fail(table, "table", "expected at least 2 rows [angle_deg, C_D, C_L, C_M]");
+    std::vector<double> angle, drag, lift, moment;
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        const std::string key = "table[" + std::to_string(i) + "]";
+        const auto row = to_numbers(table[i], s, key);
+        if (row.size() != 4) s.fail(table[i], key, "expected a row [angle_deg, C_D, C_L, C_M]");
+        if (i > 0 && !(row[0] * kDegree > angle.back())) s.fail(table[i], key, "angles must be strictly increasing");
+        angle.push_back(row[0] * kDegree);
+        drag.push_back(row[1]);
+        lift.push_back(row[2]);
+        moment.push_back(row[3]);
+    }
+    s.finish();
+    if (!range_given) {
+        lo = angle.front();
+        hi = angle.back();
+    }
+    return aero::StaticCoefficients(aero::CoefficientCurve::spline(angle, drag), aero::CoefficientCurve::spline(angle, lift),
+                                    aero::CoefficientCurve::spline(angle, moment), lo, hi);
+}
+
+aero::DeckAerodynamics read_deck(const YAML::Node& root, const std::string& file) {
+    MapReader r(root, file, "");
+    aero::DeckAerodynamics deck;
+    deck.name = r.text("name");
+    r.optional("source");  // free text: where the numbers come from
+    const YAML::Node width = r.required("width");
+    deck.width = to_number(width, r, "width");
+    if (!(deck.width > 0.0)) r.fail(width, "width", "deck width B must be > 0 [m]");
+    deck.lift_slope = r.number("lift_slope");
+    deck.moment_slope = r.number("moment_slope");
+
+    MapReader f = r.map("indicial_functions");
+    deck.lift_alpha = read_function(f, "lift_alpha");
+    deck.lift_heave = read_function(f, "lift_heave");
+    deck.moment_alpha = read_function(f, "moment_alpha");
+    deck.moment_heave = read_function(f, "moment_heave");
+    f.finish();
+
+    if (r.has("gust_functions")) {
+        MapReader g = r.map("gust_functions");
+        deck.lift_gust = read_function(g, "lift_gust");
+        deck.moment_gust = read_function(g, "moment_gust");
+        g.finish();
+    }
+    deck.static_coefficients = read_static(r.map("static_coefficients"));
+    r.finish();
+    return deck;
+}
+}  // namespace
+
+aero::DeckAerodynamics load_deck_file(const std::string& path) { return read_deck(parse_yaml_file(path), path); }
+
+aero::DeckAerodynamics load_deck_text(const std::string& yaml, const std::string& display_name) {
+    return read_deck(parse_yaml_text(yaml, display_name), display_name);
+}
+
+}  // namespace windloads::config

@@ -1,0 +1,108 @@
+#include "config/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace windloads::config {
+
+namespace {
+std::string location(const std::string& file, const YAML::Mark& mark) {
+    // yaml-cpp counts lines from 0; a null mark (-1) means no position is known.
+    return mark.line >= 0 ? file + ":" + std::to_string(mark.line + 1) : file;
+}
+}  // namespace
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& display_name) {
+    try {
+        YAML::Node root = YAML::Load(text);
+        if (!root.IsMap()) throw ConfigError(display_name + ":1: the document must be a mapping of keys");
+        return root;
+    } catch (const YAML::ParserException& e) {
+        throw ConfigError(location(display_name, e.mark) + ": YAML syntax error: " + e.msg);
+    }
+}
+
+YAML::Node parse_yaml_file(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw ConfigError(path + ": cannot open the file");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    return parse_yaml_text(buffer.str(), path);
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+    if (!node_.IsMap()) fail(node_, "", "expected a mapping of keys");
+}
+
+void MapReader::fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
+    YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
+    if (mark.line < 0) mark = node_.Mark();  // a node built in code has no position: use the map's
+    const std::string name = key.empty() ? path_ : key_path(key);
+    throw ConfigError(location(file_, mark) + ": " + (name.empty() ? "" : name + ": ") + problem);
+}
+
+bool MapReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node MapReader::required(const std::string& key) {
+    YAML::Node n = node_[key];
+    if (!n) fail(node_, "", "missing key '" + key + "'");
+    taken_.push_back(key);
+    return n;
+}
+
+YAML::Node MapReader::optional(const std::string& key) {
+    taken_.push_back(key);
+    return node_[key];
+}
+
+void MapReader::finish() const {
+    for (const auto& entry : node_) {
+        const auto key = entry.first.as<std::string>();
+        if (std::find(taken_.begin(), taken_.end(), key) == taken_.end()) {
+            const YAML::Mark mark = entry.first.Mark();
+            throw ConfigError(location(file_, mark) + ": " + key_path(key) + ": unknown key");
+        }
+    }
+}
+
+double to_number(const YAML::Node& node, const MapReader& where, const std::string& key) {
+    if (!node.IsScalar()) where.fail(node, key, "expected a number");
+    double value = 0.0;
+    try {
+        value = node.as<double>();
+    } catch (const YAML::Exception&) {
+        where.fail(node, key, "expected a number, got '" + node.Scalar() + "'");
+    }
+    if (!std::isfinite(value)) where.fail(node, key, "must be a finite number, got '" + node.Scalar() + "'");
+    return value;
+}
+
+std::vector<double> to_numbers(const YAML::Node& node, const MapReader& where, const std::string& key) {
+    if (!node.IsSequence()) where.fail(node, key, "expected a list of numbers");
+    std::vector<double> values;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+        values.push_back(to_number(node[i], where, key + "[" + std::to_string(i) + "]"));
+    }
+    return values;
+}
+
+double MapReader::number(const std::string& key) { return to_number(required(key), *this, key); }
+
+std::vector<double> MapReader::numbers(const std::string& key) { return to_numbers(required(key), *this, key); }
+
+std::string MapReader::text(const std::string& key) {
+    YAML::Node n = required(key);
+    if (!n.IsScalar()) fail(n, key, "expected a text");
+    return n.Scalar();
+}
+
+MapReader MapReader::map(const std::string& key) {
+    YAML::Node n = required(key);
+    if (!n.IsMap()) fail(n, key, "expected a mapping of keys");
+    return MapReader(n, file_, key_path(key));
+}
+
+}  // namespace windloads::config

@@ -1,0 +1,102 @@
+// windloads-bench: cost of one section step, exact recursive memory vs the thesis' truncated sum
+// (eq. 6.3), Akashi's deck with all four functions, ds = 0.01, s_L = 20.
+//
+//   BM_SectionStep/exact                 recursive update, infinite memory
+//   BM_SectionStep/thesis_sum            eq. 6.3 as the thesis computed it: Phi'(m ds) from the
+//                                        exponential formula at every lag of every step (VI.c);
+//                                        its file rewrites are left out
+//   BM_SectionStep/thesis_sum_tabulated  eq. 6.3 with the kernel tabulated once: a stronger
+//                                        version of the thesis' scheme than it ever ran
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+#include <string>
+
+#include "aero/section_model.hpp"
+#include "config/deck_loader.hpp"
+
+using namespace windloads;
+
+namespace {
+
+// dt = 1/128 s is a binary fraction: every time stamp n dt is exact, so every step is the same
+// double and no run length makes the steps drift.  U is chosen to make ds = 2 U dt / B = 0.01.
+constexpr double kTimeStep = 1.0 / 128.0;
+constexpr double kStep = 0.01;
+
+aero::SectionModel make_model(aero::MemoryScheme scheme, aero::KernelEvaluation kernel) {
+    aero::SectionParameters p;
+    p.deck = config::load_deck_file(std::string(WINDLOADS_CONFIG_DIR) + "/decks/akashi.yaml");
+    p.mean_wind_speed = kStep * p.deck.width / (2.0 * kTimeStep);
+    p.scheme = scheme;
+    p.thesis.step = 0.01;
+    p.thesis.memory_length = 20.0;
+    p.thesis.kernel = kernel;
+    return aero::SectionModel(p);
+}
+
+aero::SectionInput input_at(long n) {
+    const double s = static_cast<double>(n) * kStep;
+    aero::SectionInput in;
+    in.time = static_cast<double>(n) * kTimeStep;
+    in.alpha = 0.01 * std::cos(0.5 * s);
+    in.hdot = 0.1 * std::sin(0.3 * s);
+    in.w = 0.5 * std::sin(0.7 * s);
+    in.u = 0.8 * std::cos(0.2 * s);
+    return in;
+}
+
+void section_step(benchmark::State& bench, aero::MemoryScheme scheme, aero::KernelEvaluation kernel) {
+    const auto model = make_model(scheme, kernel);
+    auto state = model.initial_state();
+    long n = 0;
+    for (; n < 3000; ++n) model.step(state, input_at(n));  // fill the thesis' history window
+    // Inputs precomputed so that the timed loop is the model step alone.
+    std::vector<aero::SectionInput> inputs;
+    for (long i = 0; i < 4096; ++i) inputs.push_back(input_at(n + i));
+    std::size_t i = 0;
+    double shift = 0.0;  // keeps time increasing when the input table wraps around
+    const double span = static_cast<double>(inputs.size()) * kTimeStep;
+    for (auto _ : bench) {
+        auto in = inputs[i];
+        in.time += shift;
+        auto loads = model.step(state, in);
+        benchmark::DoNotOptimize(loads);
+        if (++i == inputs.size()) {
+            i = 0;
+            shift += span;
+        }
+    }
+    bench.SetItemsProcessed(bench.iterations());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+            std::printf(
+                "Usage: windloads-bench [Google Benchmark options]\n\n"
+                "Cost of one section step (Akashi, all four functions, ds = 0.01, s_L = 20):\n"
+                "  BM_SectionStep/exact                 recursive update, infinite memory\n"
+                "  BM_SectionStep/thesis_sum            thesis eq. 6.3, kernel from the formula every step\n"
+                "  BM_SectionStep/thesis_sum_tabulated  thesis eq. 6.3, kernel tabulated once\n\n"
+                "Google Benchmark's own options follow (e.g. --benchmark_filter=REGEX,\n"
+                "--benchmark_repetitions=N, --benchmark_format=json).\n\n");
+            break;
+        }
+    }
+    benchmark::RegisterBenchmark("BM_SectionStep/exact", section_step, aero::MemoryScheme::exact,
+                                 aero::KernelEvaluation::tabulated);
+    benchmark::RegisterBenchmark("BM_SectionStep/thesis_sum", section_step, aero::MemoryScheme::thesis_sum,
+                                 aero::KernelEvaluation::on_the_fly);
+    benchmark::RegisterBenchmark("BM_SectionStep/thesis_sum_tabulated", section_step, aero::MemoryScheme::thesis_sum,
+                                 aero::KernelEvaluation::tabulated);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -1,0 +1,55 @@
+// The thesis' chapter VII experiment in-process: forced alpha(s) = cos(k s) or z'(s) = cos(k s)
+// (so hdot/U = (2/B) cos(k s)), self-excited forces only; amplitude and phase of L/(qB) and
+// M/(qB^2) by a least-squares fit of a cos + b sin + c over whole periods after the transient.
+#pragma once
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "aero/section_model.hpp"
+
+namespace windloads::tools {
+
+enum class ForcedInput { alpha, heave };
+const char* name(ForcedInput input);
+const char* name(aero::MemoryScheme scheme);
+
+// y ≈ amplitude cos(k s + phase) + offset
+struct HarmonicFit {
+    double amplitude = 0.0;
+    double phase = 0.0;  // rad, in (-pi, pi]
+    double offset = 0.0;
+};
+HarmonicFit fit_harmonic(const std::vector<double>& s, const std::vector<double>& y, double k);
+
+struct ForcedOscillationCase {
+    aero::DeckAerodynamics deck;
+    ForcedInput input = ForcedInput::alpha;
+    double reduced_frequency = 0.5;  // k
+    double step = 0.01;              // ds
+    aero::MemoryScheme scheme = aero::MemoryScheme::exact;
+    double thesis_memory_length = 20.0;  // s_L, thesis scheme only
+    double mean_wind_speed = 20.0;       // U [m/s] (thesis VII.a)
+    double air_density = 1.2;            // thesis' listing
+};
+
+struct HistoryPoint {
+    double s, input, lift, moment;  // lift [N/m], moment [N m/m], self-excited
+};
+
+struct ForcedOscillationResult {
+    HarmonicFit lift, moment;                       // of L/(qB) and M/(qB^2)
+    std::complex<double> lift_reference, moment_reference;  // C T(k) (times 2/B for heave)
+    double transient = 0.0;                         // s at which the fit window starts
+    std::vector<HistoryPoint> history;              // the first history_length of s, if asked
+};
+
+// Reference response of the case, from T(k) of the deck's functions (MODEL.md).
+std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k);
+
+// Runs the forced oscillation long enough for the slowest memory term to fade (exact scheme:
+// s ≈ 10 / b_min, at most 3000) or past s_L (thesis scheme), then fits at least 4 periods and s >= 100.
+ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, double history_length = 0.0);
+
+}  // namespace windloads::tools

@@ -1,0 +1,316 @@
+// windloads-validate: the thesis' chapter VII validation, in-process (see --help).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "config/deck_loader.hpp"
+#include "tools/forced_oscillation.hpp"
+#include "tools/published_results.hpp"
+
+namespace fs = std::filesystem;
+using namespace windloads;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* kUsage = R"(Usage: windloads-validate [options]
+
+Reproduces the thesis' chapter VII validation in-process: forced alpha(s) = cos(k s) or
+z'(s) = cos(k s), self-excited forces only; amplitude and phase of L/(qB) and M/(qB^2) by a
+least-squares fit over whole periods, against T(k) of the deck's indicial functions, printed
+beside the thesis' published numbers.
+
+Options:
+  --deck NAME|FILE      deck to validate (repeatable); a NAME is config/decks/NAME.yaml
+                        (default: akashi and tsurumi)
+  --input LIST          alpha, heave or alpha,heave (default alpha,heave)
+  --k LIST              reduced frequencies k = omega B / (2U) (default 0.2,0.5,1)
+  --ds X                dimensionless step ds = 2 U dt / B (default 0.01)
+  --scheme LIST         exact, thesis or exact,thesis (default exact,thesis)
+  --memory-length S_L   memory length of the thesis scheme (default 20)
+  --csv FILE            write one row per case to FILE ('-' for stdout; the table then goes to stderr)
+  --plots DIR           also sweep k, write CSVs and PNG plots (amplitude and phase against k,
+                        like the thesis' Figures 28-31 and 34-37, and a time history like Figure 27)
+  --help                this text
+
+Exit status: 0 on success, 2 on a bad option or deck file.
+)";
+
+struct Options {
+    std::vector<std::string> decks;
+    std::vector<tools::ForcedInput> inputs{tools::ForcedInput::alpha, tools::ForcedInput::heave};
+    std::vector<double> ks{0.2, 0.5, 1.0};
+    double ds = 0.01;
+    std::vector<aero::MemoryScheme> schemes{aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum};
+    double memory_length = 20.0;
+    std::string csv;
+    std::string plots;
+};
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> split(const std::string& list) {
+    std::vector<std::string> items;
+    std::stringstream ss(list);
+    for (std::string item; std::getline(ss, item, ',');) {
+        if (!item.empty()) items.push_back(item);
+    }
+    return items;
+}
+
+double parse_positive(const std::string& text, const std::string& option) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) {
+        throw UsageError(option + ": expected a positive number, got '" + text + "'");
+    }
+    return v;
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (arg == "--deck") {
+            o.decks.push_back(value());
+        } else if (arg == "--input") {
+            o.inputs.clear();
+            for (const auto& s : split(value())) {
+                if (s == "alpha") o.inputs.push_back(tools::ForcedInput::alpha);
+                else if (s == "heave") o.inputs.push_back(tools::ForcedInput::heave);
+                else throw UsageError("--input: expected alpha or heave, got '" + s + "'");
+            }
+        } else if (arg == "--k") {
+            o.ks.clear();
+            for (const auto& s : split(value())) o.ks.push_back(parse_positive(s, "--k"));
+        } else if (arg == "--ds") {
+            o.ds = parse_positive(value(), "--ds");
+        } else if (arg == "--scheme") {
+            o.schemes.clear();
+            for (const auto& s : split(value())) {
+                if (s == "exact") o.schemes.push_back(aero::MemoryScheme::exact);
+                else if (s == "thesis") o.schemes.push_back(aero::MemoryScheme::thesis_sum);
+                else throw UsageError("--scheme: expected exact or thesis, got '" + s + "'");
+            }
+        } else if (arg == "--memory-length") {
+            o.memory_length = parse_positive(value(), "--memory-length");
+        } else if (arg == "--csv") {
+            o.csv = value();
+        } else if (arg == "--plots") {
+            o.plots = value();
+        } else {
+            throw UsageError("unknown option '" + arg + "' (see --help)");
+        }
+    }
+    if (o.decks.empty()) o.decks = {"akashi", "tsurumi"};
+    if (o.inputs.empty() || o.ks.empty() || o.schemes.empty()) throw UsageError("empty --input, --k or --scheme list");
+    return o;
+}
+
+struct NamedDeck {
+    std::string key;  // file stem: akashi, tsurumi, ...
+    aero::DeckAerodynamics deck;
+};
+
+NamedDeck load(const std::string& name_or_path) {
+    fs::path path = name_or_path;
+    if (path.extension() != ".yaml" && !fs::exists(path)) {
+        path = fs::path(WINDLOADS_CONFIG_DIR) / "decks" / (name_or_path + ".yaml");
+    }
+    return {path.stem().string(), config::load_deck_file(path.string())};
+}
+
+double wrap(double angle) { return std::remainder(angle, 2.0 * kPi); }
+
+struct Row {
+    std::string deck, input, output;
+    double k, ds;
+    std::string scheme;
+    double amplitude, phase, amplitude_ref, phase_ref;
+};
+
+void add_rows(std::vector<Row>& rows, const NamedDeck& d, tools::ForcedInput input, double k, double ds,
+              aero::MemoryScheme scheme, const tools::ForcedOscillationResult& r) {
+    for (int lift = 1; lift >= 0; --lift) {
+        const auto& fit = lift ? r.lift : r.moment;
+        const auto ref = lift ? r.lift_reference : r.moment_reference;
+        rows.push_back({d.key, tools::name(input), lift ? "lift" : "moment", k, ds, tools::name(scheme), fit.amplitude,
+                        fit.phase, std::abs(ref), std::arg(ref)});
+    }
+}
+
+std::vector<Row> run_cases(const std::vector<NamedDeck>& decks, const Options& o, const std::vector<double>& ks,
+                           bool progress) {
+    std::vector<Row> rows;
+    const std::size_t total = decks.size() * o.inputs.size() * ks.size() * o.schemes.size();
+    std::size_t done = 0;
+    for (const auto& d : decks) {
+        for (auto input : o.inputs) {
+            for (double k : ks) {
+                for (auto scheme : o.schemes) {
+                    tools::ForcedOscillationCase c;
+                    c.deck = d.deck;
+                    c.input = input;
+                    c.reduced_frequency = k;
+                    c.step = o.ds;
+                    c.scheme = scheme;
+                    c.thesis_memory_length = o.memory_length;
+                    add_rows(rows, d, input, k, o.ds, scheme, tools::run_forced_oscillation(c));
+                    if (progress) std::fprintf(stderr, "\r  k sweep: %zu/%zu cases", ++done, total);
+                }
+            }
+        }
+    }
+    if (progress) std::fprintf(stderr, "\n");
+    return rows;
+}
+
+void write_csv(std::ostream& out, const std::vector<Row>& rows) {
+    out << "deck,input,output,k,ds,scheme,amplitude,phase,amplitude_ref,phase_ref,amplitude_error_rel,phase_error,"
+           "thesis_flutter_amplitude,thesis_flutter_phase,thesis_program_amplitude,thesis_program_phase\n";
+    out.precision(10);
+    for (const auto& r : rows) {
+        out << r.deck << ',' << r.input << ',' << r.output << ',' << r.k << ',' << r.ds << ',' << r.scheme << ','
+            << r.amplitude << ',' << r.phase << ',' << r.amplitude_ref << ',' << r.phase_ref << ','
+            << (r.amplitude - r.amplitude_ref) / r.amplitude_ref << ',' << wrap(r.phase - r.phase_ref);
+        if (const auto pub = tools::published_result(r.deck, r.input, r.output, r.k)) {
+            out << ',' << pub->flutter_amplitude << ',' << pub->flutter_phase << ',' << pub->program_amplitude << ','
+                << pub->program_phase;
+        } else {
+            out << ",,,,";
+        }
+        out << '\n';
+    }
+}
+
+const Row* find(const std::vector<Row>& rows, const Row& like, const char* scheme) {
+    for (const auto& r : rows) {
+        if (r.deck == like.deck && r.input == like.input && r.output == like.output && r.k == like.k &&
+            r.scheme == scheme) {
+            return &r;
+        }
+    }
+    return nullptr;
+}
+
+void print_table(std::FILE* out, const std::vector<Row>& rows, const Options& o) {
+    std::fprintf(out, "Forced oscillation, self-excited forces only; ds = %g, thesis scheme s_L = %g.\n", o.ds,
+                 o.memory_length);
+    std::fprintf(out, "Amplitude of L/(qB) or M/(qB^2) per unit input, phase [rad]; error = ours vs C T(k).\n\n");
+    std::fprintf(out, "%-8s %-5s %-6s %4s | %-15s | %-26s | %-26s | %-13s | %-13s\n", "deck", "input", "output", "k",
+                 "C T(k)", "exact scheme (err)", "thesis scheme (err)", "thesis: FD", "thesis: prog");
+    for (const auto& r : rows) {
+        if (r.scheme != std::string("exact") && find(rows, r, "exact")) continue;  // one line per case
+        std::fprintf(out, "%-8s %-5s %-6s %4g | %7.4f %7.4f |", r.deck.c_str(), r.input.c_str(), r.output.c_str(), r.k,
+                     r.amplitude_ref, r.phase_ref);
+        for (const char* scheme : {"exact", "thesis"}) {
+            if (const Row* s = find(rows, r, scheme)) {
+                std::fprintf(out, " %7.4f %7.4f (%+8.4f%%) |", s->amplitude, s->phase,
+                             100.0 * (s->amplitude - s->amplitude_ref) / s->amplitude_ref);
+            } else {
+                std::fprintf(out, " %-26s |", "-");
+            }
+        }
+        if (const auto pub = tools::published_result(r.deck, r.input, r.output, r.k)) {
+            std::fprintf(out, " %6.3f %6.2f | %6.3f %6.2f\n", pub->flutter_amplitude, pub->flutter_phase,
+                         pub->program_amplitude, pub->program_phase);
+        } else {
+            std::fprintf(out, " %-13s | %-13s\n", "-", "-");
+        }
+    }
+}
+
+void write_plots(const std::vector<NamedDeck>& decks, const Options& o) {
+    fs::create_directories(o.plots);
+    const fs::path dir = o.plots;
+    // Measured points on a k grid like the thesis' figures.
+    std::vector<double> grid;
+    for (int i = 0; i < 12; ++i) grid.push_back(0.1 * std::pow(20.0, i / 11.0));  // 0.1 .. 2
+    std::ofstream points(dir / "points.csv");
+    write_csv(points, run_cases(decks, o, grid, true));
+    // Reference curves C T(k).
+    std::ofstream curves(dir / "curves.csv");
+    curves << "deck,input,output,k,amplitude_ref,phase_ref\n";
+    for (const auto& d : decks) {
+        for (auto input : {tools::ForcedInput::alpha, tools::ForcedInput::heave}) {
+            for (int i = 0; i <= 400; ++i) {
+                const double k = 0.05 * std::pow(50.0, i / 400.0);  // 0.05 .. 2.5
+                for (int lift = 1; lift >= 0; --lift) {
+                    const auto ref = tools::reference_response(d.deck, input, lift == 1, k);
+                    curves << d.key << ',' << tools::name(input) << ',' << (lift ? "lift" : "moment") << ',' << k << ','
+                           << std::abs(ref) << ',' << std::arg(ref) << '\n';
+                }
+            }
+        }
+    }
+    // A time history like the thesis' Figure 27: first deck, alpha = cos(0.5 s), U = 20 m/s.
+    std::ofstream history(dir / "history.csv");
+    history << "scheme,s,alpha,lift_N_per_m,moment_Nm_per_m\n";
+    for (auto scheme : o.schemes) {
+        tools::ForcedOscillationCase c;
+        c.deck = decks.front().deck;
+        c.reduced_frequency = 0.5;
+        c.step = o.ds;
+        c.scheme = scheme;
+        c.thesis_memory_length = o.memory_length;
+        for (const auto& p : tools::run_forced_oscillation(c, 60.0).history) {
+            history << tools::name(scheme) << ',' << p.s << ',' << p.input << ',' << p.lift << ',' << p.moment << '\n';
+        }
+    }
+    points.close();
+    curves.close();
+    history.close();
+    const std::string command = std::string("/usr/bin/python3 '") + WINDLOADS_PLOT_SCRIPT + "' '" + o.plots + "' '" +
+                                decks.front().deck.name + "'";
+    if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    std::vector<NamedDeck> decks;
+    try {
+        o = parse(argc, argv);
+        for (const auto& d : o.decks) decks.push_back(load(d));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "windloads-validate: %s\n", e.what());
+        return 2;
+    }
+    try {
+        const auto rows = run_cases(decks, o, o.ks, false);
+        std::FILE* table = o.csv == "-" ? stderr : stdout;
+        print_table(table, rows, o);
+        if (o.csv == "-") {
+            write_csv(std::cout, rows);
+        } else if (!o.csv.empty()) {
+            std::ofstream out(o.csv);
+            if (!out) throw std::runtime_error("cannot write " + o.csv);
+            write_csv(out, rows);
+        }
+        if (!o.plots.empty()) {
+            write_plots(decks, o);
+            std::fprintf(table, "\nPlots and their data written to %s\n", o.plots.c_str());
+        }
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "windloads-validate: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

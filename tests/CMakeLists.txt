@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+add_executable(windloads-unit-tests
+  unit/test_indicial_function.cpp
+  unit/test_exact_memory.cpp
+  unit/test_frequency_response.cpp
+  unit/test_section_model.cpp
+  unit/test_static_coefficients.cpp
+  unit/test_deck_loader.cpp
+  unit/test_flutter_derivatives.cpp
+  unit/test_truncated_sum.cpp)
+target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_config GTest::gtest_main)
+target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

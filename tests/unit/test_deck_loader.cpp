@@ -1,0 +1,161 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <unistd.h>
+
+#include "test_support.hpp"
+
+using namespace windloads;
+
+TEST(DeckLoader, ShippedDecksCarryTheThesisData) {
+    const auto akashi = test_support::shipped_deck("akashi");
+    EXPECT_DOUBLE_EQ(akashi.width, 35.5);
+    EXPECT_DOUBLE_EQ(akashi.lift_slope, -1.192);
+    EXPECT_DOUBLE_EQ(akashi.moment_slope, 0.307);
+    ASSERT_EQ(akashi.lift_alpha.term_count(), 2);
+    EXPECT_DOUBLE_EQ(akashi.lift_alpha.term(0).a, -0.392);
+    EXPECT_DOUBLE_EQ(akashi.lift_alpha.term(0).b, 0.008);
+    EXPECT_DOUBLE_EQ(akashi.lift_heave.term(1).a, -11.652);
+    EXPECT_DOUBLE_EQ(akashi.moment_heave.term(0).b, 0.0);
+    EXPECT_DOUBLE_EQ(akashi.moment_alpha.term(1).b, 7.098);
+    EXPECT_NEAR(akashi.static_coefficients.valid_max(), 6.0 * 3.14159265358979 / 180.0, 1e-12);
+
+    const auto tsurumi = test_support::shipped_deck("tsurumi");
+    EXPECT_DOUBLE_EQ(tsurumi.width, 38.0);
+    EXPECT_DOUBLE_EQ(tsurumi.lift_slope, -3.370);
+    EXPECT_DOUBLE_EQ(tsurumi.moment_slope, 0.943);
+    ASSERT_EQ(tsurumi.lift_alpha.term_count(), 3);
+    EXPECT_DOUBLE_EQ(tsurumi.lift_alpha.term(2).a, -0.334);
+    EXPECT_DOUBLE_EQ(tsurumi.lift_heave.term(0).a, 3.035);
+    // The assumed table reproduces the thesis' slopes.
+    EXPECT_NEAR(tsurumi.static_coefficients.slopes_at(0.0).lift, -3.370, 1e-4);
+    EXPECT_NEAR(tsurumi.static_coefficients.slopes_at(0.0).moment, 0.943, 1e-4);
+
+    const auto plate = test_support::shipped_deck("flat_plate");
+    EXPECT_NEAR(plate.lift_slope, -2.0 * 3.14159265358979, 1e-12);
+    EXPECT_TRUE(plate.lift_gust.has_value());
+}
+
+namespace {
+const char* kValid = R"(name: test deck
+width: 20.0
+lift_slope: -2.0
+moment_slope: 0.5
+indicial_functions:
+  lift_alpha:   {a: [0.2], b: [0.1]}
+  lift_heave:   {a: [0.2], b: [0.1]}
+  moment_alpha: {a: [0.2], b: [0.1]}
+  moment_heave: {a: [0.2], b: [0.1]}
+static_coefficients:
+  valid_range_deg: [-6, 6]
+  polynomial:
+    drag: [0.1]
+    lift: [0.0, -2.0]
+    moment: [0.0, 0.5]
+)";
+
+std::string with(const std::string& from, const std::string& to) {
+    std::string text = kValid;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+}
+
+// Loads the text from a real file and returns the error message ("" when it loads).
+std::string load_error(const std::string& text) {
+    const auto path = std::filesystem::temp_directory_path() / ("windloads_deck_" + std::to_string(::getpid()) + ".yaml");
+    {
+        std::ofstream out(path);
+        out << text;
+    }
+    std::string message;
+    try {
+        config::load_deck_file(path.string());
+    } catch (const config::ConfigError& e) {
+        message = e.what();
+    }
+    std::filesystem::remove(path);
+    return message;
+}
+
+// The message names the file, the line and the key.
+void expect_error(const std::string& text, int line, const std::string& key, const std::string& words) {
+    const std::string message = load_error(text);
+    ASSERT_FALSE(message.empty()) << "no error for key " << key;
+    EXPECT_NE(message.find(".yaml:" + std::to_string(line) + ": "), std::string::npos) << message;
+    EXPECT_NE(message.find(key), std::string::npos) << message;
+    EXPECT_NE(message.find(words), std::string::npos) << message;
+}
+}  // namespace
+
+TEST(DeckLoader, ValidTextLoads) { EXPECT_EQ(load_error(kValid), ""); }
+
+TEST(DeckLoader, RejectsUnknownKeys) {
+    expect_error(with("width: 20.0\n", "width: 20.0\nwidht: 3\n"), 3, "widht", "unknown key");
+    expect_error(with("  lift_alpha:   {a: [0.2], b: [0.1]}", "  lift_alpha:   {a: [0.2], b: [0.1], c: [1]}"), 6,
+                 "indicial_functions.lift_alpha.c", "unknown key");
+    expect_error(with("    drag: [0.1]\n", "    drag: [0.1]\n    side: [0.0]\n"), 14, "static_coefficients.polynomial.side",
+                 "unknown key");
+}
+
+TEST(DeckLoader, RejectsMissingKeys) {
+    expect_error(with("moment_slope: 0.5\n", ""), 1, "moment_slope", "missing key");
+    expect_error(with("  moment_heave: {a: [0.2], b: [0.1]}\n", ""), 6, "moment_heave", "missing key");
+    expect_error(with("  lift_heave:   {a: [0.2], b: [0.1]}", "  lift_heave:   {a: [0.2]}"), 7, "'b'", "missing key");
+}
+
+TEST(DeckLoader, RejectsWrongTypes) {
+    expect_error(with("width: 20.0", "width: wide"), 2, "width", "expected a number");
+    expect_error(with("lift_slope: -2.0", "lift_slope: [1, 2]"), 3, "lift_slope", "expected a number");
+    expect_error(with("  lift_alpha:   {a: [0.2], b: [0.1]}", "  lift_alpha:   {a: 0.2, b: [0.1]}"), 6,
+                 "indicial_functions.lift_alpha.a", "expected a list");
+    expect_error(with("indicial_functions:\n", "indicial_functions: 3\nx:\n"), 5, "indicial_functions", "expected a mapping");
+}
+
+TEST(DeckLoader, RejectsNonFiniteNumbers) {
+    expect_error(with("moment_slope: 0.5", "moment_slope: .nan"), 4, "moment_slope", "finite");
+    expect_error(with("  moment_alpha: {a: [0.2], b: [0.1]}", "  moment_alpha: {a: [.inf], b: [0.1]}"), 8,
+                 "indicial_functions.moment_alpha.a[0]", "finite");
+    expect_error(with("    lift: [0.0, -2.0]", "    lift: [0.0, -.inf]"), 14, "lift[1]", "finite");
+}
+
+TEST(DeckLoader, RejectsNonPositiveWidth) {
+    expect_error(with("width: 20.0", "width: 0"), 2, "width", "> 0");
+    expect_error(with("width: 20.0", "width: -35.5"), 2, "width", "> 0");
+}
+
+TEST(DeckLoader, RejectsNegativeDecayRate) {
+    expect_error(with("  lift_heave:   {a: [0.2], b: [0.1]}", "  lift_heave:   {a: [0.2, 0.1], b: [0.1, -0.3]}"), 7,
+                 "indicial_functions.lift_heave.b[1]", ">= 0");
+}
+
+TEST(DeckLoader, RejectsTermCountOutsideOneToFour) {
+    expect_error(with("  lift_heave:   {a: [0.2], b: [0.1]}", "  lift_heave:   {a: [], b: []}"), 7,
+                 "indicial_functions.lift_heave.a", "1 to 4");
+    expect_error(with("  lift_heave:   {a: [0.2], b: [0.1]}",
+                      "  lift_heave:   {a: [0.1, 0.1, 0.1, 0.1, 0.1], b: [1, 1, 1, 1, 1]}"),
+                 7, "indicial_functions.lift_heave.a", "1 to 4");
+    expect_error(with("  lift_heave:   {a: [0.2], b: [0.1]}", "  lift_heave:   {a: [0.2, 0.3], b: [0.1]}"), 7,
+                 "indicial_functions.lift_heave.b", "as many values");
+}
+
+TEST(DeckLoader, RejectsBadStaticCoefficients) {
+    expect_error(with("  valid_range_deg: [-6, 6]\n", ""), 11, "static_coefficients", "valid_range_deg");
+    expect_error(with("  valid_range_deg: [-6, 6]", "  valid_range_deg: [6, -6]"), 11, "valid_range_deg", "min < max");
+    expect_error(with("  polynomial:\n    drag: [0.1]\n    lift: [0.0, -2.0]\n    moment: [0.0, 0.5]\n",
+                      "  table:\n    - [0, 0.1, 0.0, 0.0]\n    - [0, 0.1, 0.0, 0.0]\n"),
+                 14, "table[1]", "strictly increasing");
+}
+
+TEST(DeckLoader, SyntaxErrorNamesTheLine) {
+    const std::string message = load_error(with("lift_slope: -2.0", "lift_slope: [-2.0"));
+    EXPECT_NE(message.find("YAML syntax error"), std::string::npos) << message;
+    EXPECT_TRUE(std::regex_search(message, std::regex(R"(\.yaml:\d+: )"))) << message;
+}
+
+TEST(DeckLoader, MissingFileIsAnError) {
+    EXPECT_THROW(config::load_deck_file("/nonexistent/deck.yaml"), config::ConfigError);
+}

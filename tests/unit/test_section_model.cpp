@@ -1,0 +1,278 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "test_support.hpp"
+#include "tools/forced_oscillation.hpp"
+
+using namespace windloads;
+
+namespace {
+aero::SectionParameters akashi_section() {
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("akashi");
+    p.mean_wind_speed = 40.0;
+    p.air_density = 1.22;
+    p.influence_length = 25.0;
+    return p;
+}
+
+double time_at(const aero::SectionModel& m, double s) {
+    return s * m.parameters().deck.width / (2.0 * m.parameters().mean_wind_speed);
+}
+
+// A smooth, non-trivial motion and gust history.
+aero::SectionInput busy_input(const aero::SectionModel& m, int n) {
+    const double s = 0.05 * n;
+    aero::SectionInput in;
+    in.time = time_at(m, s);
+    in.h = 0.2 * std::sin(0.11 * s);
+    in.hdot = 0.3 * std::cos(0.4 * s) + 0.1 * std::sin(1.7 * s);
+    in.alpha = 0.01 + 0.02 * std::sin(0.25 * s);
+    in.alphadot = 0.005 * std::cos(0.25 * s);
+    in.u = 2.0 * std::sin(0.07 * s);
+    in.w = 1.0 * std::cos(0.9 * s);
+    return in;
+}
+}  // namespace
+
+TEST(SectionModel, HeldAngleGivesTheStaticSlopeOnceNotTwice) {
+    auto p = akashi_section();
+    p.static_angle = 0.02;
+    const aero::SectionModel model(p);
+    const double alpha1 = 0.05;
+    auto state = model.initial_state();
+    aero::SectionLoads loads;
+    for (int n = 0; n <= 40000; ++n) {  // s up to 4000: e^{-0.008 s} ~ 1e-14
+        aero::SectionInput in;
+        in.time = time_at(model, 0.1 * n);
+        in.alpha = alpha1;
+        loads = model.step(state, in);
+    }
+    const double qB = model.dynamic_pressure() * p.deck.width;
+    const auto c = p.deck.static_coefficients.at(p.static_angle);
+    EXPECT_NEAR(loads.total.lift / qB, c.lift + p.deck.lift_slope * (alpha1 - p.static_angle), 1e-9);
+    EXPECT_NEAR(loads.total.moment / (qB * p.deck.width), c.moment + p.deck.moment_slope * (alpha1 - p.static_angle), 1e-9);
+    EXPECT_NEAR(loads.quasi_static.lift / qB, c.lift, 1e-15);
+}
+
+TEST(SectionModel, UpwardGustEqualsDownwardHeaveVelocity) {
+    // Scanlan's convention: hdot > 0 (down) and w > 0 (up) both bring the air from below.
+    auto p = akashi_section();
+    p.along_wind_gust_terms = false;
+    p.vertical_gust_drag_terms = false;
+    const aero::SectionModel model(p);
+    auto heave_state = model.initial_state();
+    auto gust_state = model.initial_state();
+    for (int n = 0; n < 3000; ++n) {
+        const double s = 0.05 * n;
+        const double v = 0.4 * std::sin(0.3 * s) + 0.2 * std::cos(1.3 * s);
+        aero::SectionInput heave, gust;
+        heave.time = gust.time = time_at(model, s);
+        heave.hdot = v;
+        gust.w = v;
+        const auto a = model.step(heave_state, heave);
+        const auto b = model.step(gust_state, gust);
+        const double scale = 1e-12 * (1.0 + std::abs(a.total.lift));
+        ASSERT_NEAR(a.total.lift, b.total.lift, scale) << "n = " << n;
+        ASSERT_NEAR(a.total.moment, b.total.moment, 1e-12 * (1.0 + std::abs(a.total.moment))) << "n = " << n;
+        ASSERT_NEAR(a.self_excited.lift, b.buffeting.lift, scale);
+        ASSERT_DOUBLE_EQ(b.self_excited.lift, 0.0);
+    }
+}
+
+namespace {
+// The exact relative-wind loads in fixed axes (thesis eq. 5.7): drag along, lift normal to the
+// relative wind, both at the dynamic pressure of the relative wind; rotated by the inflow angle.
+aero::LoadVector relative_wind_loads(const aero::SectionParameters& p, double u, double w) {
+    const double U = p.mean_wind_speed, B = p.deck.width;
+    const double qr = 0.5 * p.air_density * ((U + u) * (U + u) + w * w);
+    const double beta = std::atan2(w, U + u);  // air from below
+    const auto c = p.deck.static_coefficients.at(p.static_angle + beta);
+    const double drag_wind = qr * B * c.drag, lift_wind = qr * B * c.lift;  // lift positive down
+    return {drag_wind * std::cos(beta) + lift_wind * std::sin(beta), lift_wind * std::cos(beta) - drag_wind * std::sin(beta),
+            qr * B * B * c.moment};
+}
+
+double held_gust_error(const aero::SectionParameters& p, double eps) {
+    // Tsurumi's functions all tend to 1, so at vanishing frequency the indicial part is C' w/U.
+    const aero::SectionModel model(p);
+    const double U = p.mean_wind_speed;
+    auto state = model.initial_state();
+    aero::SectionLoads loads;
+    for (int n = 0; n <= 20000; ++n) {  // s up to 2000, slowest b = 0.101
+        aero::SectionInput in;
+        in.time = time_at(model, 0.1 * n);
+        in.alpha = p.static_angle;
+        in.u = 0.7 * eps * U;
+        in.w = eps * U;
+        loads = model.step(state, in);
+    }
+    const auto exact = relative_wind_loads(p, 0.7 * eps * U, eps * U);
+    const double qB = model.dynamic_pressure() * p.deck.width;
+    return std::max({std::abs(loads.total.drag - exact.drag) / qB, std::abs(loads.total.lift - exact.lift) / qB,
+                     std::abs(loads.total.moment - exact.moment) / (qB * p.deck.width)});
+}
+}  // namespace
+
+TEST(SectionModel, QuasiSteadyGustTermsMatchLinearisedRelativeWind) {
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("tsurumi");
+    p.mean_wind_speed = 35.0;
+    p.static_angle = 0.03;  // C_D' != 0 there
+    // With the terms on, the error left is second order: halving the gust quarters it.
+    const double e1 = held_gust_error(p, 2e-3);
+    const double e2 = held_gust_error(p, 1e-3);
+    EXPECT_LT(e1, 2e-5);
+    EXPECT_LT(e2, e1 / 3.0);
+    // Without them the error is first order and far larger: the terms carry the signs that matter.
+    p.along_wind_gust_terms = false;
+    p.vertical_gust_drag_terms = false;
+    EXPECT_GT(held_gust_error(p, 1e-3), 50.0 * e2);
+}
+
+TEST(SectionModel, PartsAddUpAndNodalLoadsScaleWithInfluenceLength) {
+    const aero::SectionModel model(akashi_section());
+    auto state = model.initial_state();
+    for (int n = 0; n < 500; ++n) {
+        const auto l = model.step(state, busy_input(model, n));
+        const auto sum = l.quasi_static + l.self_excited + l.buffeting;
+        ASSERT_DOUBLE_EQ(l.total.lift, sum.lift);
+        ASSERT_DOUBLE_EQ(l.total.drag, sum.drag);
+        ASSERT_DOUBLE_EQ(l.total.moment, sum.moment);
+        ASSERT_DOUBLE_EQ(l.nodal.lift, 25.0 * l.total.lift);
+        ASSERT_DOUBLE_EQ(l.nodal.moment, 25.0 * l.total.moment);
+    }
+}
+
+TEST(SectionModel, KussnerTypeGustAdmittanceFollowsPsi) {
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("flat_plate");
+    p.gust_admittance = aero::GustAdmittance::kussner_type;
+    p.along_wind_gust_terms = false;
+    p.vertical_gust_drag_terms = false;
+    p.mean_wind_speed = 10.0;
+    const aero::SectionModel model(p);
+    const double k = 0.4, U = p.mean_wind_speed, B = p.deck.width;
+    auto state = model.initial_state();
+    std::vector<double> s_fit, lift_fit;
+    for (int n = 0; n < 60000; ++n) {
+        const double s = 0.01 * n;
+        aero::SectionInput in;
+        in.time = time_at(model, s);
+        in.w = U * std::cos(k * s);  // w/U = cos(k s)
+        const auto l = model.step(state, in);
+        if (s > 300.0 && s_fit.size() < static_cast<std::size_t>(std::llround(5 * 2 * 3.14159265358979 / k / 0.01))) {
+            s_fit.push_back(s);
+            lift_fit.push_back(l.buffeting.lift / (model.dynamic_pressure() * B));
+        }
+    }
+    const auto fit = tools::fit_harmonic(s_fit, lift_fit, k);
+    const auto ref = p.deck.lift_slope * p.deck.lift_gust->frequency_response(k);
+    EXPECT_NEAR(fit.amplitude / std::abs(ref), 1.0, 5e-4);
+    EXPECT_NEAR(fit.phase, std::arg(ref), 5e-4);
+    p.deck.lift_gust.reset();
+    EXPECT_THROW(aero::SectionModel bad(p), std::invalid_argument);
+}
+
+TEST(SectionModel, TrialLeavesStateUntouchedAndRestoreReplaysBitForBit) {
+    for (auto scheme : {aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum}) {
+        auto p = akashi_section();
+        p.scheme = scheme;
+        p.thesis.step = 0.05;
+        const aero::SectionModel model(p);
+        auto state = model.initial_state();
+        for (int n = 0; n < 700; ++n) model.step(state, busy_input(model, n));
+
+        const auto before = state;
+        const auto trial = model.trial(state, busy_input(model, 700));
+        EXPECT_TRUE(test_support::same_bits(state, before));
+        auto committed_state = state;
+        const auto committed = model.step(committed_state, busy_input(model, 700));
+        EXPECT_TRUE(test_support::same_bits(trial, committed)) << "a trial gives the load a commit gives";
+
+        const auto checkpoint = state;
+        std::vector<aero::SectionLoads> first;
+        for (int n = 700; n < 1000; ++n) first.push_back(model.step(state, busy_input(model, n)));
+        state = checkpoint;  // rollback
+        for (int n = 700; n < 1000; ++n) {
+            ASSERT_TRUE(test_support::same_bits(first[static_cast<std::size_t>(n - 700)], model.step(state, busy_input(model, n))));
+        }
+    }
+}
+
+TEST(SectionModel, NonFiniteInputIsFlaggedAndLeavesStateClean) {
+    const aero::SectionModel model(akashi_section());
+    auto state = model.initial_state();
+    auto clean = model.initial_state();
+    for (int n = 0; n < 200; ++n) {
+        model.step(state, busy_input(model, n));
+        model.step(clean, busy_input(model, n));
+    }
+    const double bad_values[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                                 -std::numeric_limits<double>::infinity()};
+    double aero::SectionInput::*fields[] = {&aero::SectionInput::time, &aero::SectionInput::h, &aero::SectionInput::hdot,
+                                            &aero::SectionInput::alpha, &aero::SectionInput::alphadot,
+                                            &aero::SectionInput::u, &aero::SectionInput::w};
+    for (auto field : fields) {
+        for (double bad : bad_values) {
+            auto in = busy_input(model, 200);
+            in.*field = bad;
+            const auto before = state;
+            const auto loads = model.step(state, in);
+            EXPECT_FALSE(loads.valid());
+            EXPECT_TRUE(loads.status & aero::status::non_finite_input);
+            EXPECT_TRUE(std::isnan(loads.total.lift));
+            EXPECT_TRUE(test_support::same_bits(state, before));
+        }
+    }
+    for (int n = 200; n < 400; ++n) {
+        ASSERT_TRUE(test_support::same_bits(model.step(state, busy_input(model, n)), model.step(clean, busy_input(model, n))));
+    }
+}
+
+TEST(SectionModel, TimeThatDoesNotAdvanceIsRejected) {
+    const aero::SectionModel model(akashi_section());
+    auto state = model.initial_state();
+    model.step(state, busy_input(model, 0));
+    model.step(state, busy_input(model, 1));
+    const auto before = state;
+    for (int n : {1, 0}) {
+        const auto loads = model.step(state, busy_input(model, n));
+        EXPECT_TRUE(loads.status & aero::status::time_not_increasing);
+        EXPECT_FALSE(loads.valid());
+        EXPECT_TRUE(test_support::same_bits(state, before));
+    }
+}
+
+TEST(SectionModel, FlagsEffectiveAngleOutsideValidityButStillComputes) {
+    const aero::SectionModel model(akashi_section());  // valid on ±6°
+    auto state = model.initial_state();
+    aero::SectionInput in;
+    in.alpha = 0.05;  // 2.9°
+    EXPECT_EQ(model.step(state, in).status, 0u);
+    in.time = 0.01;
+    in.w = 0.05 * 40.0;  // adds 0.05 rad: 5.7° in all
+    EXPECT_EQ(model.step(state, in).status, 0u);
+    in.time = 0.02;
+    in.w = 0.06 * 40.0;  // 6.3°
+    const auto loads = model.step(state, in);
+    EXPECT_EQ(loads.status, aero::status::angle_outside_validity);
+    EXPECT_TRUE(loads.valid());
+    EXPECT_TRUE(std::isfinite(loads.total.lift));
+    EXPECT_NEAR(loads.effective_angle, 0.11, 1e-15);
+}
+
+TEST(SectionModel, RejectsInconsistentParameters) {
+    auto p = akashi_section();
+    p.mean_wind_speed = 0.0;
+    EXPECT_THROW(aero::SectionModel bad(p), std::invalid_argument);
+    p = akashi_section();
+    p.air_density = -1.0;
+    EXPECT_THROW(aero::SectionModel bad(p), std::invalid_argument);
+    p = akashi_section();
+    p.influence_length = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(aero::SectionModel bad(p), std::invalid_argument);
+}

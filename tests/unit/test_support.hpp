@@ -1,0 +1,36 @@
+// Shared helpers of the unit tests.
+#pragma once
+
+#include <cstring>
+#include <string>
+
+#include "aero/section_model.hpp"
+#include "config/deck_loader.hpp"
+
+namespace windloads::test_support {
+
+inline aero::DeckAerodynamics shipped_deck(const std::string& name) {
+    return config::load_deck_file(std::string(WINDLOADS_CONFIG_DIR) + "/decks/" + name + ".yaml");
+}
+
+template <typename T>
+bool same_bits(const T& a, const T& b) {
+    return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+// Bit-for-bit equality of two section states, every member.
+inline bool same_bits(const aero::SectionState& a, const aero::SectionState& b) {
+    return a.started == b.started && a.steps == b.steps && same_bits(a.time, b.time) && same_bits(a.memory, b.memory) &&
+           same_bits(a.last_step, b.last_step) && same_bits(a.weights_step, b.weights_step) &&
+           same_bits(a.weights_previous_step, b.weights_previous_step) && same_bits(a.weights, b.weights) &&
+           a.history.newest == b.history.newest && a.history.stored == b.history.stored &&
+           a.history.samples.size() == b.history.samples.size() &&
+           (a.history.samples.empty() ||
+            std::memcmp(a.history.samples.data(), b.history.samples.data(), a.history.samples.size() * sizeof(double)) == 0);
+}
+
+inline bool same_bits(const aero::SectionLoads& a, const aero::SectionLoads& b) {
+    return std::memcmp(&a, &b, sizeof(aero::SectionLoads)) == 0;
+}
+
+}  // namespace windloads::test_support

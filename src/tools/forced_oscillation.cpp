@@ -17,6 +17,10 @@ const char* name(ForcedInput input) { return input == ForcedInput::alpha ? "alph
 
 const char* name(aero::MemoryScheme scheme) { return scheme == aero::MemoryScheme::exact ? "exact" : "thesis"; }
 
+const char* name(aero::InputInterpolation interpolation) {
+    return interpolation == aero::InputInterpolation::linear ? "linear" : "quadratic";
+}
+
 HarmonicFit fit_harmonic(const std::vector<double>& s, const std::vector<double>& y, double k) {
     if (s.size() != y.size() || s.size() < 3) throw std::invalid_argument("harmonic fit needs >= 3 samples");
     Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
@@ -50,6 +54,7 @@ ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, d
     p.mean_wind_speed = c.mean_wind_speed;
     p.air_density = c.air_density;
     p.scheme = c.scheme;
+    p.interpolation = c.interpolation;
     p.thesis.step = c.step;
     p.thesis.memory_length = c.thesis_memory_length;
     const aero::SectionModel model(p);

@@ -14,6 +14,7 @@ namespace windloads::tools {
 enum class ForcedInput { alpha, heave };
 const char* name(ForcedInput input);
 const char* name(aero::MemoryScheme scheme);
+const char* name(aero::InputInterpolation interpolation);
 
 // y ≈ amplitude cos(k s + phase) + offset
 struct HarmonicFit {
@@ -29,6 +30,7 @@ struct ForcedOscillationCase {
     double reduced_frequency = 0.5;  // k
     double step = 0.01;              // ds
     aero::MemoryScheme scheme = aero::MemoryScheme::exact;
+    aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;  // exact scheme
     double thesis_memory_length = 20.0;  // s_L, thesis scheme only
     double mean_wind_speed = 20.0;       // U [m/s] (thesis VII.a)
     double air_density = 1.2;            // thesis' listing

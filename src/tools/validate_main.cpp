@@ -1,4 +1,5 @@
 // windloads-validate: the thesis' chapter VII validation, in-process (see --help).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "config/deck_loader.hpp"
 #include "tools/forced_oscillation.hpp"
@@ -34,6 +37,7 @@ Options:
   --k LIST              reduced frequencies k = omega B / (2U) (default 0.2,0.5,1)
   --ds X                dimensionless step ds = 2 U dt / B (default 0.01)
   --scheme LIST         exact, thesis or exact,thesis (default exact,thesis)
+  --interpolation MODE  input between samples for the exact scheme: quadratic (default) or linear
   --memory-length S_L   memory length of the thesis scheme (default 20)
   --csv FILE            write one row per case to FILE ('-' for stdout; the table then goes to stderr)
   --plots DIR           also sweep k, write CSVs and PNG plots (amplitude and phase against k,
@@ -50,6 +54,7 @@ struct Options {
     double ds = 0.01;
     std::vector<aero::MemoryScheme> schemes{aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum};
     double memory_length = 20.0;
+    aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;
     std::string csv;
     std::string plots;
 };
@@ -108,6 +113,11 @@ Options parse(int argc, char** argv) {
                 else if (s == "thesis") o.schemes.push_back(aero::MemoryScheme::thesis_sum);
                 else throw UsageError("--scheme: expected exact or thesis, got '" + s + "'");
             }
+        } else if (arg == "--interpolation") {
+            const std::string mode = value();
+            if (mode == "linear") o.interpolation = aero::InputInterpolation::linear;
+            else if (mode == "quadratic") o.interpolation = aero::InputInterpolation::quadratic;
+            else throw UsageError("--interpolation: expected linear or quadratic, got '" + mode + "'");
         } else if (arg == "--memory-length") {
             o.memory_length = parse_positive(value(), "--memory-length");
         } else if (arg == "--csv") {
@@ -136,21 +146,36 @@ NamedDeck load(const std::string& name_or_path) {
     return {path.stem().string(), config::load_deck_file(path.string())};
 }
 
+tools::ForcedOscillationCase make_case(const aero::DeckAerodynamics& deck, tools::ForcedInput input, double k,
+                                      aero::MemoryScheme scheme, const Options& o) {
+    tools::ForcedOscillationCase c;
+    c.deck = deck;
+    c.input = input;
+    c.reduced_frequency = k;
+    c.step = o.ds;
+    c.scheme = scheme;
+    c.interpolation = o.interpolation;
+    c.thesis_memory_length = o.memory_length;
+    return c;
+}
+
 double wrap(double angle) { return std::remainder(angle, 2.0 * kPi); }
 
 struct Row {
     std::string deck, input, output;
     double k, ds;
-    std::string scheme;
+    std::string scheme, interpolation;
     double amplitude, phase, amplitude_ref, phase_ref;
 };
 
-void add_rows(std::vector<Row>& rows, const NamedDeck& d, tools::ForcedInput input, double k, double ds,
+void add_rows(std::vector<Row>& rows, const NamedDeck& d, tools::ForcedInput input, double k, const Options& o,
               aero::MemoryScheme scheme, const tools::ForcedOscillationResult& r) {
+    const char* interpolation = scheme == aero::MemoryScheme::exact ? tools::name(o.interpolation) : "none";
     for (int lift = 1; lift >= 0; --lift) {
         const auto& fit = lift ? r.lift : r.moment;
         const auto ref = lift ? r.lift_reference : r.moment_reference;
-        rows.push_back({d.key, tools::name(input), lift ? "lift" : "moment", k, ds, tools::name(scheme), fit.amplitude,
+        rows.push_back({d.key, tools::name(input), lift ? "lift" : "moment", k, o.ds, tools::name(scheme), interpolation,
+                        fit.amplitude,
                         fit.phase, std::abs(ref), std::arg(ref)});
     }
 }
@@ -160,33 +185,32 @@ std::vector<Row> run_cases(const std::vector<NamedDeck>& decks, const Options& o
     std::vector<Row> rows;
     const std::size_t total = decks.size() * o.inputs.size() * ks.size() * o.schemes.size();
     std::size_t done = 0;
+    const bool interactive = isatty(2) != 0;
     for (const auto& d : decks) {
         for (auto input : o.inputs) {
             for (double k : ks) {
                 for (auto scheme : o.schemes) {
-                    tools::ForcedOscillationCase c;
-                    c.deck = d.deck;
-                    c.input = input;
-                    c.reduced_frequency = k;
-                    c.step = o.ds;
-                    c.scheme = scheme;
-                    c.thesis_memory_length = o.memory_length;
-                    add_rows(rows, d, input, k, o.ds, scheme, tools::run_forced_oscillation(c));
-                    if (progress) std::fprintf(stderr, "\r  k sweep: %zu/%zu cases", ++done, total);
+                    add_rows(rows, d, input, k, o, scheme,
+                             tools::run_forced_oscillation(make_case(d.deck, input, k, scheme, o)));
+                    ++done;
+                    if (progress && (interactive || done % 20 == 0 || done == total)) {
+                        std::fprintf(stderr, interactive ? "\r  k sweep: %zu/%zu cases" : "  k sweep: %zu/%zu cases\n", done,
+                                     total);
+                    }
                 }
             }
         }
     }
-    if (progress) std::fprintf(stderr, "\n");
+    if (progress && interactive) std::fprintf(stderr, "\n");
     return rows;
 }
 
 void write_csv(std::ostream& out, const std::vector<Row>& rows) {
-    out << "deck,input,output,k,ds,scheme,amplitude,phase,amplitude_ref,phase_ref,amplitude_error_rel,phase_error,"
+    out << "deck,input,output,k,ds,scheme,interpolation,amplitude,phase,amplitude_ref,phase_ref,amplitude_error_rel,phase_error,"
            "thesis_flutter_amplitude,thesis_flutter_phase,thesis_program_amplitude,thesis_program_phase\n";
     out.precision(10);
     for (const auto& r : rows) {
-        out << r.deck << ',' << r.input << ',' << r.output << ',' << r.k << ',' << r.ds << ',' << r.scheme << ','
+        out << r.deck << ',' << r.input << ',' << r.output << ',' << r.k << ',' << r.ds << ',' << r.scheme << ',' << r.interpolation << ','
             << r.amplitude << ',' << r.phase << ',' << r.amplitude_ref << ',' << r.phase_ref << ','
             << (r.amplitude - r.amplitude_ref) / r.amplitude_ref << ',' << wrap(r.phase - r.phase_ref);
         if (const auto pub = tools::published_result(r.deck, r.input, r.output, r.k)) {
@@ -242,6 +266,8 @@ void write_plots(const std::vector<NamedDeck>& decks, const Options& o) {
     // Measured points on a k grid like the thesis' figures.
     std::vector<double> grid;
     for (int i = 0; i < 12; ++i) grid.push_back(0.1 * std::pow(20.0, i / 11.0));  // 0.1 .. 2
+    grid.insert(grid.end(), o.ks.begin(), o.ks.end());  // where the thesis published numbers
+    std::sort(grid.begin(), grid.end());
     std::ofstream points(dir / "points.csv");
     write_csv(points, run_cases(decks, o, grid, true));
     // Reference curves C T(k).
@@ -263,12 +289,7 @@ void write_plots(const std::vector<NamedDeck>& decks, const Options& o) {
     std::ofstream history(dir / "history.csv");
     history << "scheme,s,alpha,lift_N_per_m,moment_Nm_per_m\n";
     for (auto scheme : o.schemes) {
-        tools::ForcedOscillationCase c;
-        c.deck = decks.front().deck;
-        c.reduced_frequency = 0.5;
-        c.step = o.ds;
-        c.scheme = scheme;
-        c.thesis_memory_length = o.memory_length;
+        const auto c = make_case(decks.front().deck, tools::ForcedInput::alpha, 0.5, scheme, o);
         for (const auto& p : tools::run_forced_oscillation(c, 60.0).history) {
             history << tools::name(scheme) << ',' << p.s << ',' << p.input << ',' << p.lift << ',' << p.moment << '\n';
         }

@@ -13,7 +13,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 void expect_matches_reference(const std::string& deck_name, double ds, const std::vector<double>& ks,
-                              double amplitude_tolerance, double phase_tolerance) {
+                              double amplitude_tolerance, double phase_tolerance,
+                              aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic) {
     const auto deck = test_support::shipped_deck(deck_name);
     for (auto input : {tools::ForcedInput::alpha, tools::ForcedInput::heave}) {
         for (double k : ks) {
@@ -22,12 +23,14 @@ void expect_matches_reference(const std::string& deck_name, double ds, const std
             c.input = input;
             c.reduced_frequency = k;
             c.step = ds;
+            c.interpolation = interpolation;
             const auto r = tools::run_forced_oscillation(c);
             for (int lift = 0; lift < 2; ++lift) {
                 const auto& fit = lift ? r.lift : r.moment;
                 const auto ref = lift ? r.lift_reference : r.moment_reference;
                 const std::string what = deck_name + " " + tools::name(input) + (lift ? " lift" : " moment") +
-                                         " k=" + std::to_string(k) + " ds=" + std::to_string(ds);
+                                         " k=" + std::to_string(k) + " ds=" + std::to_string(ds) + " " +
+                                         tools::name(interpolation);
                 EXPECT_LE(std::abs(fit.amplitude / std::abs(ref) - 1.0), amplitude_tolerance) << what;
                 EXPECT_LE(std::abs(std::remainder(fit.phase - std::arg(ref), 2 * kPi)), phase_tolerance) << what;
             }
@@ -41,6 +44,13 @@ const std::vector<double> kCoarse{0.1, 0.2, 0.5, 0.75, 1.0};
 TEST(FrequencyResponse, AkashiExactSchemeAtThesisStep) { expect_matches_reference("akashi", 0.01, kFine, 5e-4, 5e-4); }
 TEST(FrequencyResponse, TsurumiExactSchemeAtThesisStep) { expect_matches_reference("tsurumi", 0.01, kFine, 5e-4, 5e-4); }
 TEST(FrequencyResponse, FlatPlateExactSchemeAtThesisStep) { expect_matches_reference("flat_plate", 0.01, kFine, 5e-4, 5e-4); }
+// The piecewise-linear update alone meets the ds = 0.01 bounds too; at ds = 0.1 it misses the
+// phase bound on Akashi's Phi_Lh (3.4e-3 rad at k = 1), hence the quadratic default.
+TEST(FrequencyResponse, LinearInputInterpolationAtThesisStep) {
+    for (const char* deck : {"akashi", "tsurumi", "flat_plate"}) {
+        expect_matches_reference(deck, 0.01, kFine, 5e-4, 5e-4, aero::InputInterpolation::linear);
+    }
+}
 TEST(FrequencyResponse, AkashiExactSchemeAtCoarsestStep) { expect_matches_reference("akashi", 0.1, kCoarse, 5e-3, 2e-3); }
 TEST(FrequencyResponse, TsurumiExactSchemeAtCoarsestStep) { expect_matches_reference("tsurumi", 0.1, kCoarse, 5e-3, 2e-3); }
 TEST(FrequencyResponse, FlatPlateExactSchemeAtCoarsestStep) { expect_matches_reference("flat_plate", 0.1, kCoarse, 5e-3, 2e-3); }

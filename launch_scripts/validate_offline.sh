@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# The main job for now: installs what is missing, builds, and runs the thesis' chapter VII
+# validation in-process (Akashi and Tsurumi, both inputs, k = 0.2, 0.5, 1, exact and thesis
+# schemes), printing the table beside the thesis' numbers and writing CSV and PNG plots.
+# Usage: launch_scripts/validate_offline.sh [--out DIR] [other windloads-validate options]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="$here/out/validation"
+args=()
+while (($#)); do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,6p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) args+=("$1"); shift ;;
+  esac
+done
+"$here/launch_scripts/setup.sh"
+mkdir -p "$out"
+"$here/build/windloads-validate" --csv "$out/validation.csv" --plots "$out" "${args[@]}"
+echo "table: $out/validation.csv"

@@ -62,18 +62,22 @@ CoefficientCurve CoefficientCurve::spline(std::vector<double> angles, std::vecto
     return curve;
 }
 
+CoefficientCurve::SplinePoint CoefficientCurve::locate(double alpha) const {
+    // Interval, extrapolating the end cubics outside the table (flagged by the validity range).
+    const auto upper = std::upper_bound(knots_.begin() + 1, knots_.end() - 1, alpha);
+    const std::size_t i = static_cast<std::size_t>(upper - knots_.begin()) - 1;
+    const double h = knots_[i + 1] - knots_[i];
+    const double A = (knots_[i + 1] - alpha) / h;
+    return {i, h, A, 1.0 - A};
+}
+
 double CoefficientCurve::value(double alpha) const {
     if (knots_.empty()) {
         double v = 0.0;
         for (auto it = polynomial_.rbegin(); it != polynomial_.rend(); ++it) v = v * alpha + *it;
         return v;
     }
-    // Interval, extrapolating the end cubics outside the table (flagged by the validity range).
-    const auto upper = std::upper_bound(knots_.begin() + 1, knots_.end() - 1, alpha);
-    const std::size_t i = static_cast<std::size_t>(upper - knots_.begin()) - 1;
-    const double h = knots_[i + 1] - knots_[i];
-    const double A = (knots_[i + 1] - alpha) / h;
-    const double B = 1.0 - A;
+    const auto [i, h, A, B] = locate(alpha);
     return A * values_[i] + B * values_[i + 1] +
            ((A * A * A - A) * curvature_[i] + (B * B * B - B) * curvature_[i + 1]) * h * h / 6.0;
 }
@@ -84,11 +88,7 @@ double CoefficientCurve::slope(double alpha) const {
         for (std::size_t i = polynomial_.size(); i-- > 1;) d = d * alpha + static_cast<double>(i) * polynomial_[i];
         return d;
     }
-    const auto upper = std::upper_bound(knots_.begin() + 1, knots_.end() - 1, alpha);
-    const std::size_t i = static_cast<std::size_t>(upper - knots_.begin()) - 1;
-    const double h = knots_[i + 1] - knots_[i];
-    const double A = (knots_[i + 1] - alpha) / h;
-    const double B = 1.0 - A;
+    const auto [i, h, A, B] = locate(alpha);
     return (values_[i + 1] - values_[i]) / h +
            (-(3.0 * A * A - 1.0) * curvature_[i] + (3.0 * B * B - 1.0) * curvature_[i + 1]) * h / 6.0;
 }

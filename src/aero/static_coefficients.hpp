@@ -30,6 +30,12 @@ public:
     double slope(double alpha) const;
 
 private:
+    struct SplinePoint {
+        std::size_t interval;
+        double width, weight_left, weight_right;  // h, A = (x_{i+1} - alpha)/h, B = 1 - A
+    };
+    SplinePoint locate(double alpha) const;
+
     std::vector<double> polynomial_;                  // used when knots_ is empty
     std::vector<double> knots_, values_, curvature_;  // spline: second derivatives at the knots
 };

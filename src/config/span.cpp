@@ -1,0 +1,287 @@
+#include "config/span.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "config/deck_loader.hpp"
+
+namespace fs = std::filesystem;
+
+namespace windloads::config {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegree = kPi / 180.0;
+
+double positive(MapReader& m, const std::string& key) {
+    const YAML::Node n = m.required(key);
+    const double v = to_number(n, m, key);
+    if (!(v > 0.0)) m.fail(n, key, "must be > 0");
+    return v;
+}
+
+double optional_number(MapReader& m, const std::string& key, double fallback) {
+    const YAML::Node n = m.optional(key);
+    return n ? to_number(n, m, key) : fallback;
+}
+
+bool optional_bool(MapReader& m, const std::string& key, bool fallback) {
+    const YAML::Node n = m.optional(key);
+    if (!n) return fallback;
+    try {
+        return n.as<bool>();
+    } catch (const YAML::Exception&) {
+        m.fail(n, key, "expected true or false");
+    }
+}
+
+std::string choice(MapReader& m, const std::string& key, const std::vector<std::string>& allowed,
+                   const std::string& fallback) {
+    const YAML::Node n = m.optional(key);
+    if (!n) return fallback;
+    if (!n.IsScalar()) m.fail(n, key, "expected a text");
+    for (const auto& a : allowed) {
+        if (n.Scalar() == a) return a;
+    }
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    m.fail(n, key, "expected one of " + list + ", got '" + n.Scalar() + "'");
+}
+
+motion::DegreeOfFreedom dof_of(const std::string& s) {
+    return s == "heave" ? motion::DegreeOfFreedom::heave : motion::DegreeOfFreedom::alpha;
+}
+
+std::string resolve_deck(const std::string& span_file, const std::string& deck) {
+    const fs::path dir = fs::path(span_file).parent_path();
+    fs::path p = deck;
+    if (p.extension() != ".yaml" && p.filename() == p) p = dir / ".." / "decks" / (deck + ".yaml");
+    else if (p.is_relative()) p = dir / p;
+    return p.lexically_normal().string();
+}
+
+SectionConfig read_section(const YAML::Node& node, const std::string& file, std::size_t index) {
+    MapReader m(node, file, "sections[" + std::to_string(index) + "]");
+    SectionConfig s;
+    const YAML::Node id = m.required("id");
+    const double id_value = to_number(id, m, "id");
+    if (id_value != std::floor(id_value) || id_value < 0 || id_value > 1e6) m.fail(id, "id", "expected a whole number 0..1000000");
+    s.id = static_cast<int>(id_value);
+    s.y = m.number("y");
+    const YAML::Node deck = m.required("deck");
+    if (!deck.IsScalar()) m.fail(deck, "deck", "expected a deck name or file");
+    s.deck_file = resolve_deck(file, deck.Scalar());
+    s.deck = load_deck_file(s.deck_file);
+    s.influence_length = positive(m, "influence_length");
+    s.mean_wind_speed = positive(m, "mean_wind_speed");
+    s.static_angle = optional_number(m, "static_angle_deg", 0.0) * kDegree;
+    if (m.has("motion")) {
+        MapReader o = m.map("motion");
+        if (o.has("dof")) s.motion.dof = dof_of(choice(o, "dof", {"alpha", "heave"}, "alpha"));
+        if (o.has("amplitude")) s.motion.amplitude = o.number("amplitude");
+        if (o.has("phase_deg")) s.motion.phase = o.number("phase_deg") * kDegree;
+        o.finish();
+    }
+    m.finish();
+    return s;
+}
+}  // namespace
+
+const SectionConfig* SpanConfig::section(int id) const {
+    for (const auto& s : sections) {
+        if (s.id == id) return &s;
+    }
+    return nullptr;
+}
+
+SpanConfig load_span_file(const std::string& path) {
+    const YAML::Node root = parse_yaml_file(path);
+    MapReader r(root, path, "");
+    SpanConfig span;
+    span.file = path;
+    span.name = r.text("name");
+    r.optional("description");
+
+    if (r.has("dds")) {
+        MapReader d = r.map("dds");
+        const YAML::Node domain = d.optional("domain_id");
+        if (domain) {
+            const double v = to_number(domain, d, "domain_id");
+            if (v != std::floor(v) || v < 0 || v > 232) d.fail(domain, "domain_id", "expected a whole number 0..232");
+            span.domain_id = static_cast<int>(v);
+        }
+        if (d.has("topics")) {
+            MapReader t = d.map("topics");
+            if (t.has("motion")) span.topics.motion = t.text("motion");
+            if (t.has("gust")) span.topics.gust = t.text("gust");
+            if (t.has("load")) span.topics.load = t.text("load");
+            if (t.has("heartbeat")) span.topics.heartbeat = t.text("heartbeat");
+            t.finish();
+        }
+        d.finish();
+    }
+    span.air_density = r.has("air_density") ? positive(r, "air_density") : 1.225;
+    span.time_step = positive(r, "time_step");
+    const YAML::Node steps = r.required("steps");
+    const double steps_value = to_number(steps, r, "steps");
+    if (steps_value != std::floor(steps_value) || steps_value < 1 || steps_value > 1e10) {
+        r.fail(steps, "steps", "expected a whole number >= 1");
+    }
+    span.steps = static_cast<long>(steps_value);
+
+    if (r.has("gust")) {
+        MapReader g = r.map("gust");
+        span.gust_from_dds = choice(g, "source", {"none", "dds"}, "none") == "dds";
+        if (g.has("timeout_s")) span.gust_timeout = positive(g, "timeout_s");
+        g.finish();
+    }
+    if (r.has("model")) {
+        MapReader m = r.map("model");
+        span.gust_admittance = choice(m, "gust_admittance", {"wagner_type", "kussner_type"}, "wagner_type") == "kussner_type"
+                                   ? aero::GustAdmittance::kussner_type
+                                   : aero::GustAdmittance::wagner_type;
+        span.along_wind_gust_terms = optional_bool(m, "along_wind_gust_terms", true);
+        span.vertical_gust_drag_terms = optional_bool(m, "vertical_gust_drag_terms", true);
+        span.scheme = choice(m, "memory", {"exact", "thesis"}, "exact") == "thesis" ? aero::MemoryScheme::thesis_sum
+                                                                                : aero::MemoryScheme::exact;
+        span.interpolation = choice(m, "interpolation", {"quadratic", "linear"}, "quadratic") == "linear"
+                                 ? aero::InputInterpolation::linear
+                                 : aero::InputInterpolation::quadratic;
+        if (m.has("thesis_memory_length")) span.thesis_memory_length = positive(m, "thesis_memory_length");
+        m.finish();
+    }
+
+    const YAML::Node sections = r.required("sections");
+    if (!sections.IsSequence() || sections.size() == 0) r.fail(sections, "sections", "expected a list of sections");
+    std::set<int> ids;
+    for (std::size_t i = 0; i < sections.size(); ++i) {
+        span.sections.push_back(read_section(sections[i], path, i));
+        if (!ids.insert(span.sections.back().id).second) {
+            r.fail(sections[i], "sections[" + std::to_string(i) + "].id",
+                   "section id " + std::to_string(span.sections.back().id) + " appears twice");
+        }
+    }
+
+    MapReader m = r.map("motion");
+    auto& mc = span.motion;
+    mc.kind = choice(m, "kind", {"harmonic", "csv"}, "harmonic") == "csv" ? MotionKind::table : MotionKind::harmonic;
+    if (mc.kind == MotionKind::harmonic) {
+        mc.dof = dof_of(choice(m, "dof", {"alpha", "heave"}, "alpha"));
+        mc.amplitude = m.number("amplitude");
+        const bool has_hz = m.has("frequency_hz"), has_k = m.has("reduced_frequency");
+        if (has_hz == has_k) m.fail(YAML::Node(), "", "give exactly one of 'frequency_hz' or 'reduced_frequency'");
+        if (has_hz) {
+            mc.omega = 2.0 * kPi * positive(m, "frequency_hz");
+        } else {
+            // k = omega B / (2U) of the first section: one frequency for the whole span.
+            const auto& first = span.sections.front();
+            mc.omega = positive(m, "reduced_frequency") * 2.0 * first.mean_wind_speed / first.deck.width;
+        }
+        mc.phase = optional_number(m, "phase_deg", 0.0) * kDegree;
+        const double ramp_periods = optional_number(m, "ramp_periods", 0.0);
+        if (ramp_periods < 0.0) m.fail(m.optional("ramp_periods"), "ramp_periods", "must be >= 0");
+        mc.ramp_duration = ramp_periods * 2.0 * kPi / mc.omega;
+        mc.phase_lag_per_m = optional_number(m, "phase_lag_deg_per_m", 0.0) * kDegree;
+    } else {
+        const YAML::Node csv = m.required("csv");
+        if (!csv.IsScalar()) m.fail(csv, "csv", "expected a file name");
+        fs::path p = csv.Scalar();
+        if (p.is_relative()) p = fs::path(path).parent_path() / p;
+        mc.table_file = p.lexically_normal().string();
+        mc.table = load_motion_csv(mc.table_file);
+    }
+    const std::string pacing = choice(m, "pacing", {"lock_step", "fixed_rate"}, "lock_step");
+    mc.pacing = pacing == "fixed_rate" ? Pacing::fixed_rate : Pacing::lock_step;
+    if (m.has("rate_hz")) mc.rate_hz = positive(m, "rate_hz");
+    if (m.has("timeout_s")) mc.timeout = positive(m, "timeout_s");
+    m.finish();
+    r.finish();
+
+    for (const auto& s : span.sections) {
+        try {
+            aero::SectionModel check(section_parameters(span, s));
+        } catch (const std::invalid_argument& e) {
+            throw ConfigError(path + ": section " + std::to_string(s.id) + ": " + e.what());
+        }
+    }
+    return span;
+}
+
+aero::SectionParameters section_parameters(const SpanConfig& span, const SectionConfig& s) {
+    aero::SectionParameters p;
+    p.deck = s.deck;
+    p.mean_wind_speed = s.mean_wind_speed;
+    p.air_density = span.air_density;
+    p.static_angle = s.static_angle;
+    p.influence_length = s.influence_length;
+    p.gust_admittance = span.gust_admittance;
+    p.along_wind_gust_terms = span.along_wind_gust_terms;
+    p.vertical_gust_drag_terms = span.vertical_gust_drag_terms;
+    p.scheme = span.scheme;
+    p.interpolation = span.interpolation;
+    p.thesis.step = 2.0 * s.mean_wind_speed * span.time_step / s.deck.width;
+    p.thesis.memory_length = span.thesis_memory_length;
+    return p;
+}
+
+motion::HarmonicForcing section_forcing(const SpanConfig& span, const SectionConfig& s) {
+    const auto& m = span.motion;
+    motion::HarmonicForcing f;
+    f.dof = s.motion.dof.value_or(m.dof);
+    f.amplitude = s.motion.amplitude.value_or(m.amplitude);
+    f.omega = m.omega;
+    f.phase = s.motion.phase.value_or(m.phase) - m.phase_lag_per_m * s.y;
+    f.ramp_duration = m.ramp_duration;
+    return f;
+}
+
+motion::MotionSample section_motion(const SpanConfig& span, const SectionConfig& s, double t) {
+    auto sample = span.motion.kind == MotionKind::table ? span.motion.table.at(t)
+                                                        : motion::harmonic_motion(section_forcing(span, s), t);
+    sample.alpha += s.static_angle;
+    return sample;
+}
+
+motion::MotionTable load_motion_csv(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw ConfigError(path + ": cannot open the motion file");
+    std::string line;
+    int number = 0;
+    std::vector<double> times;
+    std::vector<motion::MotionSample> samples;
+    bool header = false;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#') continue;
+        if (!header) {
+            if (line.rfind("time,h,hdot,alpha,alphadot", 0) != 0) {
+                throw ConfigError(path + ":" + std::to_string(number) + ": expected the header time,h,hdot,alpha,alphadot");
+            }
+            header = true;
+            continue;
+        }
+        std::stringstream ss(line);
+        double v[5];
+        for (int i = 0; i < 5; ++i) {
+            std::string cell;
+            if (!std::getline(ss, cell, ',')) throw ConfigError(path + ":" + std::to_string(number) + ": expected 5 values");
+            char* end = nullptr;
+            v[i] = std::strtod(cell.c_str(), &end);
+            if (end == cell.c_str() || !std::isfinite(v[i])) {
+                throw ConfigError(path + ":" + std::to_string(number) + ": '" + cell + "' is not a finite number");
+            }
+        }
+        if (!times.empty() && !(v[0] > times.back())) {
+            throw ConfigError(path + ":" + std::to_string(number) + ": time must increase");
+        }
+        times.push_back(v[0]);
+        samples.push_back({v[1], v[2], v[3], v[4]});
+    }
+    if (times.empty()) throw ConfigError(path + ": no motion samples");
+    return motion::MotionTable(times, samples);
+}
+
+}  // namespace windloads::config

@@ -1,0 +1,40 @@
+#include "dds/topics.hpp"
+
+namespace windloads::dds {
+
+namespace {
+Qos reliable_volatile() {
+    Qos q = make_qos();
+    dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+    dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+    return q;
+}
+}  // namespace
+
+Qos motion_qos() {
+    Qos q = reliable_volatile();
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
+    return q;
+}
+
+Qos gust_qos() {
+    Qos q = reliable_volatile();
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 4096);
+    return q;
+}
+
+Qos load_qos() {
+    Qos q = reliable_volatile();
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
+    return q;
+}
+
+Qos heartbeat_qos() {
+    Qos q = reliable_volatile();
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+    dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC, DDS_SECS(3));
+    dds_qset_deadline(q.get(), DDS_SECS(3));
+    return q;
+}
+
+}  // namespace windloads::dds

@@ -1,0 +1,236 @@
+// windloads-motion: forced motion for every section of a span (see --help).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <thread>
+
+#include <unistd.h>
+
+#include "nodes/node_support.hpp"
+
+using namespace windloads;
+
+namespace {
+
+const char* kUsage = R"(Usage: windloads-motion --span FILE [options]
+
+The time master of a span: publishes the forced motion of every section (harmonic rotation or
+heave with a smooth start and a spanwise phase lag, or a CSV time history, as the span's 'motion'
+block says) on the Motion topic, step by step, and collects the sections' loads.
+
+Pacing:
+  lock_step   step n+1 goes out only when every section's valid load for step n has arrived;
+              a section silent for longer than the span's motion.timeout_s ends the run with a
+              message naming it (exit 3).
+  fixed_rate  one step every 1/rate_hz seconds of wall clock, loads collected as they come.
+
+Before the first step it waits (up to max(timeout, 20 s)) for every section's heartbeat, and for
+the recorder's with --wait-recorder, and names the ones that never appeared.
+
+Options:
+  --span FILE            span configuration (config/spans/*.yaml)
+  --steps N              number of steps (default: the span's 'steps')
+  --pacing MODE          lock_step or fixed_rate (default: the span's)
+  --rate HZ              fixed_rate step rate (default: the span's motion.rate_hz)
+  --wait-recorder        wait for a recorder before starting
+  --inject-nan STEP      fault test: at STEP, send every section a NaN sample before the real one
+  --latency-csv FILE     write the round trip of every lock-step step [s] to FILE
+  --domain N             DDS domain id (default: the span's dds.domain_id)
+  --dds-config FILE      Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --quiet                no progress lines
+  --help                 this text
+
+Prints a summary at the end; its last line is machine-readable:
+  summary steps=N sections=S seconds=T steps_per_s=R rtt_p50_us=.. rtt_p90_us=.. rtt_p99_us=.. rtt_max_us=..
+Exit status: 0 done, 1 DDS failure, 2 bad option or config, 3 a section or the recorder did not answer.
+)";
+
+int run(int argc, char** argv) {
+    dds::ShutdownSignal signal;
+    const nodes::Args args(argc, argv, kUsage,
+                           {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--domain", "--dds-config"},
+                           {"--wait-recorder", "--quiet"});
+    const auto span = nodes::load_span(args);
+    const long steps = args.integer("--steps", span.steps);
+    if (steps < 1) throw nodes::UsageError("--steps: expected >= 1");
+    config::Pacing pacing = span.motion.pacing;
+    if (args.has("--pacing")) {
+        const auto p = args.value("--pacing");
+        if (p == "lock_step") pacing = config::Pacing::lock_step;
+        else if (p == "fixed_rate") pacing = config::Pacing::fixed_rate;
+        else throw nodes::UsageError("--pacing: expected lock_step or fixed_rate");
+    }
+    const double rate = args.number("--rate", span.motion.rate_hz);
+    if (!(rate > 0.0)) throw nodes::UsageError("--rate: expected > 0");
+    const long inject_at = args.integer("--inject-nan", -1);
+    const bool quiet = args.has("--quiet");
+
+    nodes::Network net(span, nodes::domain_of(args, span));
+    const auto motion_qos = dds::motion_qos();
+    const auto load_qos = dds::load_qos();
+    const auto hb_qos = dds::heartbeat_qos();
+    const dds::Writer<windloads_Motion> motion_writer(net.participant, net.motion, motion_qos.get());
+    const dds::Reader<windloads_Load> load_reader(net.participant, net.load, load_qos.get());
+    const dds::Writer<windloads_Heartbeat> hb_writer(net.participant, net.heartbeat, hb_qos.get());
+    const dds::Reader<windloads_Heartbeat> hb_reader(net.participant, net.heartbeat, hb_qos.get());
+    const dds::GuardCondition shutdown(net.participant);
+    signal.connect(shutdown);
+    const dds::WaitSet waitset(net.participant);
+    const dds::ReadCondition load_ready(load_reader), hb_ready(hb_reader);
+    waitset.attach(shutdown, 0);
+    waitset.attach(load_ready, 1);
+    waitset.attach(hb_ready, 2);
+
+    const std::size_t n_sections = span.sections.size();
+    auto hb = nodes::heartbeat(windloads_NODE_MOTION, -1, windloads_NODE_STARTING);
+    hb_writer.write(hb);
+
+    // Discovery: every section (and the recorder) alive and matched.
+    std::set<int> alive;
+    bool recorder_alive = !args.has("--wait-recorder");
+    std::vector<windloads_Heartbeat> beats;
+    auto read_beats = [&] {
+        beats.clear();
+        hb_reader.take(beats);
+        for (const auto& b : beats) {
+            if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING) alive.insert(b.section_id);
+            if (b.node_kind == windloads_NODE_RECORDER && b.state == windloads_NODE_RUNNING) recorder_alive = true;
+        }
+    };
+    auto missing_sections = [&](const std::set<int>& have) {
+        std::string names;
+        for (const auto& s : span.sections) {
+            if (!have.count(s.id)) names += (names.empty() ? "" : ", ") + std::to_string(s.id);
+        }
+        return names;
+    };
+    const double discovery_timeout = std::max(span.motion.timeout, 20.0);
+    const bool discovered = nodes::wait_until(waitset, signal, discovery_timeout, [&] {
+        read_beats();
+        return alive.size() >= n_sections && recorder_alive && motion_writer.matched_readers() >= n_sections &&
+               load_reader.matched_writers() >= n_sections;
+    });
+    if (signal.requested()) return nodes::kExitOk;
+    if (!discovered) {
+        const std::string silent = missing_sections(alive);
+        std::fprintf(stderr, "windloads-motion: no answer after %.0f s from %s%s\n", discovery_timeout,
+                     silent.empty() ? "" : ("section(s) " + silent).c_str(),
+                     recorder_alive ? "" : (silent.empty() ? "the recorder" : " and the recorder"));
+        return nodes::kExitPeerTimeout;
+    }
+
+    hb.state = windloads_NODE_RUNNING;
+    hb_writer.write(hb);
+    std::vector<double> round_trips;
+    round_trips.reserve(static_cast<std::size_t>(steps));
+    std::vector<windloads_Load> loads;
+    std::set<int> answered;
+    long long invalid_loads = 0, late_or_missing = 0, received = 0;
+    const double start = nodes::now_seconds();
+    double next_progress = start + 1.0;
+    const double period = 1.0 / rate;
+    long n = 0;
+
+    auto publish_step = [&](long step) {
+        const double t = static_cast<double>(step) * span.time_step;
+        for (const auto& s : span.sections) {
+            const auto m = config::section_motion(span, s, t);
+            windloads_Motion sample{s.id, step, 0, t, m.h, m.hdot, m.alpha, m.alphadot};
+            if (step == inject_at) {
+                windloads_Motion bad = sample;
+                bad.alpha = std::numeric_limits<double>::quiet_NaN();
+                motion_writer.write(bad);
+            }
+            motion_writer.write(sample);
+        }
+        hb.last_step = step;
+        hb.samples_published += static_cast<long long>(n_sections);
+    };
+    auto collect = [&](long step) {
+        read_beats();  // keeps the heartbeat read condition from firing again and again
+        loads.clear();
+        load_reader.take(loads);
+        for (const auto& l : loads) {
+            ++received;
+            if (l.status & windloads_LOAD_INVALID_MASK) {
+                ++invalid_loads;
+                continue;
+            }
+            if (l.step == step) answered.insert(l.section_id);
+        }
+        return answered.size() >= n_sections;
+    };
+
+    for (; n < steps && !signal.requested(); ++n) {
+        if (pacing == config::Pacing::fixed_rate) {
+            const double due = start + static_cast<double>(n) * period;
+            const double wait = due - nodes::now_seconds();
+            if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+            publish_step(n);
+            collect(-1);
+        } else {
+            answered.clear();
+            const double sent = nodes::now_seconds();
+            publish_step(n);
+            if (!nodes::wait_until(waitset, signal, span.motion.timeout, [&] { return collect(n); })) {
+                if (signal.requested()) break;
+                std::fprintf(stderr, "windloads-motion: step %ld: no load after %.1f s from section(s) %s\n", n,
+                             span.motion.timeout, missing_sections(answered).c_str());
+                hb.state = windloads_NODE_FAILED;
+                hb_writer.write(hb);
+                return nodes::kExitPeerTimeout;
+            }
+            round_trips.push_back(nodes::now_seconds() - sent);
+        }
+        const double now = nodes::now_seconds();
+        if (now >= next_progress) {
+            hb_writer.write(hb);
+            if (!quiet) {
+                std::fprintf(stderr, "windloads-motion: step %ld/%ld (%.0f steps/s)%s", n + 1, steps,
+                             static_cast<double>(n + 1) / (now - start), isatty(2) ? "\r" : "\n");
+            }
+            next_progress = now + 1.0;
+        }
+    }
+    const double seconds = nodes::now_seconds() - start;
+    if (pacing == config::Pacing::fixed_rate) {
+        // Loads still on their way: wait a little, then count what never came.
+        const long long expected = static_cast<long long>(n) * static_cast<long long>(n_sections);
+        nodes::wait_until(waitset, signal, span.motion.timeout, [&] {
+            collect(-1);
+            return received - invalid_loads >= expected;
+        });
+        late_or_missing = expected - (received - invalid_loads);
+    }
+    hb.state = windloads_NODE_FINISHED;
+    hb.last_step = n - 1;
+    hb_writer.write(hb);
+    if (!quiet && isatty(2)) std::fprintf(stderr, "\n");
+
+    if (args.has("--latency-csv")) {
+        std::ofstream out(args.value("--latency-csv"));
+        out << "step,round_trip_s\n";
+        out.precision(9);
+        for (std::size_t i = 0; i < round_trips.size(); ++i) out << i << ',' << round_trips[i] << '\n';
+    }
+    std::printf("windloads-motion: %ld steps of %zu sections in %.2f s (%.0f steps/s), %s pacing\n", n, n_sections,
+                seconds, static_cast<double>(n) / seconds, pacing == config::Pacing::lock_step ? "lock-step" : "fixed-rate");
+    if (invalid_loads) std::printf("windloads-motion: %lld loads flagged invalid\n", invalid_loads);
+    if (late_or_missing) std::printf("windloads-motion: %lld loads missing at the end\n", late_or_missing);
+    std::printf("summary steps=%ld sections=%zu seconds=%.3f steps_per_s=%.1f rtt_p50_us=%.1f rtt_p90_us=%.1f "
+                "rtt_p99_us=%.1f rtt_max_us=%.1f\n",
+                n, n_sections, seconds, static_cast<double>(n) / seconds, 1e6 * nodes::percentile(round_trips, 50),
+                1e6 * nodes::percentile(round_trips, 90), 1e6 * nodes::percentile(round_trips, 99),
+                1e6 * nodes::percentile(round_trips, 100));
+    // Give the last heartbeat time to reach the others (reliable, but the process is about to go).
+    nodes::wait_until(waitset, signal, 0.3, [] { return false; });
+    return nodes::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return nodes::run_node("windloads-motion", [&] { return run(argc, argv); });
+}

@@ -1,0 +1,163 @@
+#include "nodes/node_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+namespace windloads::nodes {
+
+Args::Args(int argc, char** argv, const char* usage, const std::vector<std::string>& value_options,
+           const std::vector<std::string>& flags) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--help" || arg == "-h") {
+            std::cout << usage;
+            std::exit(kExitOk);
+        }
+        if (std::find(flags.begin(), flags.end(), arg) != flags.end()) {
+            values_[arg] = "1";
+        } else if (std::find(value_options.begin(), value_options.end(), arg) != value_options.end()) {
+            if (i + 1 >= argc) throw UsageError(arg + " needs a value");
+            values_[arg] = argv[++i];
+        } else {
+            throw UsageError("unknown option '" + arg + "' (see --help)");
+        }
+    }
+}
+
+std::string Args::value(const std::string& option, const std::string& fallback) const {
+    const auto it = values_.find(option);
+    return it == values_.end() ? fallback : it->second;
+}
+
+std::string Args::required(const std::string& option) const {
+    if (!has(option)) throw UsageError("missing " + option + " (see --help)");
+    return value(option);
+}
+
+long Args::integer(const std::string& option, long fallback) const {
+    if (!has(option)) return fallback;
+    const std::string text = value(option);
+    char* end = nullptr;
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0') throw UsageError(option + ": expected a whole number, got '" + text + "'");
+    return v;
+}
+
+double Args::number(const std::string& option, double fallback) const {
+    if (!has(option)) return fallback;
+    const std::string text = value(option);
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) {
+        throw UsageError(option + ": expected a number, got '" + text + "'");
+    }
+    return v;
+}
+
+int run_node(const char* name, const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
+        return kExitBadInput;
+    } catch (const config::ConfigError& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s: %s\n", name, e.what());
+        return kExitFailure;
+    }
+}
+
+Network::Network(const config::SpanConfig& span, int domain)
+    : participant(static_cast<dds_domainid_t>(domain)),
+      motion(participant, span.topics.motion),
+      gust(participant, span.topics.gust),
+      load(participant, span.topics.load),
+      heartbeat(participant, span.topics.heartbeat) {}
+
+config::SpanConfig load_span(const Args& args) {
+    dds::select_configuration(args.value("--dds-config"));
+    return config::load_span_file(args.required("--span"));
+}
+
+int domain_of(const Args& args, const config::SpanConfig& span) {
+    const long d = args.integer("--domain", span.domain_id);
+    if (d < 0 || d > 232) throw UsageError("--domain: expected 0..232");
+    return static_cast<int>(d);
+}
+
+windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads_NodeState state) {
+    windloads_Heartbeat hb{};
+    hb.node_kind = kind;
+    hb.section_id = section_id;
+    hb.state = state;
+    hb.last_step = -1;
+    return hb;
+}
+
+aero::SectionInput section_input(const windloads_Motion& m, double u, double w) {
+    aero::SectionInput in;
+    in.time = m.time;
+    in.h = m.h;
+    in.hdot = m.hdot;
+    in.alpha = m.alpha;
+    in.alphadot = m.alphadot;
+    in.u = u;
+    in.w = w;
+    return in;
+}
+
+windloads_Load load_sample(const windloads_Motion& m, const aero::SectionLoads& l, double influence_length,
+                           std::uint32_t extra_status, double compute_time) {
+    windloads_Load out{};
+    out.section_id = m.section_id;
+    out.step = m.step;
+    out.iteration = m.iteration;
+    out.time = m.time;
+    out.drag = l.total.drag;
+    out.lift = l.total.lift;
+    out.moment = l.total.moment;
+    out.drag_quasi_static = l.quasi_static.drag;
+    out.lift_quasi_static = l.quasi_static.lift;
+    out.moment_quasi_static = l.quasi_static.moment;
+    out.drag_self_excited = l.self_excited.drag;
+    out.lift_self_excited = l.self_excited.lift;
+    out.moment_self_excited = l.self_excited.moment;
+    out.drag_buffeting = l.buffeting.drag;
+    out.lift_buffeting = l.buffeting.lift;
+    out.moment_buffeting = l.buffeting.moment;
+    out.influence_length = influence_length;
+    out.effective_angle = l.effective_angle;
+    out.status = l.status | extra_status;
+    out.compute_time = compute_time;
+    return out;
+}
+
+double now_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool wait_until(const dds::WaitSet& waitset, const dds::ShutdownSignal& signal, double timeout_seconds,
+                const std::function<bool()>& ready) {
+    const double deadline = now_seconds() + timeout_seconds;
+    for (;;) {
+        if (ready()) return true;
+        if (signal.requested()) return false;
+        const double left = deadline - now_seconds();
+        if (left <= 0.0) return false;
+        waitset.wait(std::min<dds_duration_t>(DDS_MSECS(200), static_cast<dds_duration_t>(left * 1e9) + 1));
+    }
+}
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) return std::nan("");
+    std::sort(values.begin(), values.end());
+    const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
+    return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+}  // namespace windloads::nodes

@@ -1,0 +1,78 @@
+// What the three node executables share: argument parsing, the span's topics on one participant,
+// heartbeats, the mapping between wire types and the model, and the error-to-exit-code edge.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "aero/section_model.hpp"
+#include "config/span.hpp"
+#include "dds/entity.hpp"
+#include "dds/topics.hpp"
+
+namespace windloads::nodes {
+
+// Exit codes of every node.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;       // a DDS or I/O failure
+constexpr int kExitBadInput = 2;      // bad option or config: the message names file, line and key
+constexpr int kExitPeerTimeout = 3;   // a peer did not answer in time: the message names it
+constexpr int kExitIncomplete = 4;    // the recorder missed steps
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// --name value options and --flag switches; --help prints the usage and exits 0.
+class Args {
+public:
+    Args(int argc, char** argv, const char* usage, const std::vector<std::string>& value_options,
+         const std::vector<std::string>& flags);
+    bool has(const std::string& option) const { return values_.count(option) != 0; }
+    std::string value(const std::string& option, const std::string& fallback = "") const;
+    std::string required(const std::string& option) const;
+    long integer(const std::string& option, long fallback) const;
+    double number(const std::string& option, double fallback) const;
+
+private:
+    std::map<std::string, std::string> values_;
+};
+
+// Runs a node's body and turns errors into a one-line message and an exit code.
+int run_node(const char* name, const std::function<int()>& body);
+
+// The span's topics on one participant (domain from the span, or --domain).
+struct Network {
+    Network(const config::SpanConfig& span, int domain);
+    dds::Participant participant;
+    dds::Topic<windloads_Motion> motion;
+    dds::Topic<windloads_Gust> gust;
+    dds::Topic<windloads_Load> load;
+    dds::Topic<windloads_Heartbeat> heartbeat;
+};
+
+// Common options of every node: --span, --dds-config, --domain.
+config::SpanConfig load_span(const Args& args);
+int domain_of(const Args& args, const config::SpanConfig& span);
+
+windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads_NodeState state);
+
+// Model <-> wire.
+aero::SectionInput section_input(const windloads_Motion& m, double u, double w);
+windloads_Load load_sample(const windloads_Motion& m, const aero::SectionLoads& loads, double influence_length,
+                           std::uint32_t extra_status, double compute_time);
+
+// Seconds on the steady clock.
+double now_seconds();
+
+// Waits on the waitset until ready() or the timeout; false on timeout or shutdown.
+bool wait_until(const dds::WaitSet& waitset, const dds::ShutdownSignal& signal, double timeout_seconds,
+                const std::function<bool()>& ready);
+
+// Percentile (0..100) of unsorted values, nearest rank.
+double percentile(std::vector<double> values, double p);
+
+}  // namespace windloads::nodes

@@ -1,0 +1,202 @@
+// windloads-section: the wind loads of one deck section, served over DDS (see --help).
+#include <cmath>
+#include <cstdio>
+#include <deque>
+
+#include "nodes/node_support.hpp"
+
+using namespace windloads;
+
+namespace {
+
+const char* kUsage = R"(Usage: windloads-section --span FILE --section ID [options]
+
+One deck section of a span: subscribes to the Motion topic (and to the Gust topic when the span's
+gust source is 'dds'), computes the section's wind loads with the indicial model for each motion
+step, and publishes them on the Load topic. Every motion step is committed: the state advances
+once per step. A gust sample is paired with a motion by interpolating the buffered, time-stamped
+gust samples at the motion's time; with no gust source the gust is zero.
+
+Faults: a sample with a non-finite value gets a Load flagged invalid and does not advance the
+state; a duplicate or out-of-order step is rejected and counted; a step gap is flagged on the
+next load; a sample for a section not in the span is ignored and counted. All counters are in the
+Heartbeat topic. Exits when the motion source reports it has finished, or on SIGINT/SIGTERM.
+
+Options:
+  --span FILE         span configuration (config/spans/*.yaml)
+  --section ID        this node's section id in the span
+  --domain N          DDS domain id (default: the span's dds.domain_id)
+  --dds-config FILE   Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --help              this text
+
+Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config.
+)";
+
+struct GustSample {
+    double time, u, w;
+};
+
+// Time-stamped gust samples, oldest first; the gust at a motion's time by linear interpolation.
+class GustBuffer {
+public:
+    void add(const GustSample& g) {
+        if (!samples_.empty() && g.time <= samples_.back().time) return;  // out of order: keep it monotonic
+        samples_.push_back(g);
+    }
+    bool covers(double t) const { return !samples_.empty() && samples_.front().time <= t && samples_.back().time >= t; }
+    GustSample at(double t) {
+        while (samples_.size() > 2 && samples_[1].time <= t) samples_.pop_front();  // older ones are no longer needed
+        const auto& a = samples_[0];
+        if (samples_.size() == 1 || t <= a.time) return a;
+        const auto& b = samples_[1];
+        const double f = (t - a.time) / (b.time - a.time);
+        return {t, a.u + f * (b.u - a.u), a.w + f * (b.w - a.w)};
+    }
+
+private:
+    std::deque<GustSample> samples_;
+};
+
+int run(int argc, char** argv) {
+    dds::ShutdownSignal signal;  // before any thread starts
+    const nodes::Args args(argc, argv, kUsage, {"--span", "--section", "--domain", "--dds-config"}, {});
+    const auto span = nodes::load_span(args);
+    const long id = args.integer("--section", -1);
+    const config::SectionConfig* section = span.section(static_cast<int>(id));
+    if (!args.has("--section")) throw nodes::UsageError("missing --section (see --help)");
+    if (!section) throw config::ConfigError(span.file + ": no section with id " + std::to_string(id));
+    const aero::SectionModel model(config::section_parameters(span, *section));
+    aero::SectionState state = model.initial_state();
+
+    nodes::Network net(span, nodes::domain_of(args, span));
+    const auto motion_qos = dds::motion_qos();
+    const auto gust_qos = dds::gust_qos();
+    const auto load_qos = dds::load_qos();
+    const auto hb_qos = dds::heartbeat_qos();
+    const dds::Reader<windloads_Motion> motion_reader(net.participant, net.motion, motion_qos.get());
+    const dds::Writer<windloads_Load> load_writer(net.participant, net.load, load_qos.get());
+    const dds::Writer<windloads_Heartbeat> hb_writer(net.participant, net.heartbeat, hb_qos.get());
+    const dds::Reader<windloads_Heartbeat> hb_reader(net.participant, net.heartbeat, hb_qos.get());
+    std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
+    if (span.gust_from_dds) gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(net.participant, net.gust, gust_qos.get());
+
+    const dds::GuardCondition shutdown(net.participant);
+    signal.connect(shutdown);
+    const dds::WaitSet waitset(net.participant);
+    const dds::ReadCondition motion_ready(motion_reader), hb_ready(hb_reader);
+    waitset.attach(shutdown, 0);
+    waitset.attach(motion_ready, 1);
+    waitset.attach(hb_ready, 2);
+    std::unique_ptr<dds::ReadCondition> gust_ready;
+    if (gust_reader) {
+        gust_ready = std::make_unique<dds::ReadCondition>(*gust_reader);
+        waitset.attach(*gust_ready, 3);
+    }
+
+    auto hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
+    GustBuffer gusts;
+    std::vector<windloads_Gust> gust_batch;
+    auto drain_gusts = [&] {
+        if (!gust_reader) return;
+        gust_batch.clear();
+        gust_reader->take(gust_batch);
+        for (const auto& g : gust_batch) {
+            if (g.section_id == section->id && std::isfinite(g.time) && std::isfinite(g.u) && std::isfinite(g.w)) {
+                gusts.add({g.time, g.u, g.w});
+            }
+        }
+    };
+
+    long long last_step = -1;
+    long long finished_at_step = -2;  // the motion source's last step once it reports finished
+    double finished_since = 0.0;
+    double next_heartbeat = 0.0;
+    std::vector<windloads_Motion> motions;
+    std::vector<windloads_Heartbeat> beats;
+
+    auto handle = [&](const windloads_Motion& m) {
+        ++hb.samples_received;
+        if (m.step == last_step) {
+            ++hb.rejected_duplicate;
+            return;
+        }
+        if (m.step < last_step) {
+            ++hb.rejected_out_of_order;
+            return;
+        }
+        std::uint32_t extra = 0;
+        if (last_step >= 0 && m.step > last_step + 1) {
+            extra |= windloads_LOAD_STEP_GAP;
+            ++hb.step_gaps;
+        }
+        double u = 0.0, w = 0.0;
+        if (gust_reader && std::isfinite(m.time)) {
+            const double t = m.time;
+            nodes::wait_until(waitset, signal, span.gust_timeout, [&] {
+                drain_gusts();
+                return gusts.covers(t);
+            });
+            if (gusts.covers(t)) {
+                const auto g = gusts.at(t);
+                u = g.u;
+                w = g.w;
+            } else {
+                extra |= windloads_LOAD_GUST_UNAVAILABLE;
+            }
+        }
+        const double start = nodes::now_seconds();
+        const auto loads = model.step(state, nodes::section_input(m, u, w));
+        const double compute = nodes::now_seconds() - start;
+        if (!loads.valid()) {
+            ++hb.non_finite_inputs;
+        } else {
+            last_step = m.step;  // an invalid sample leaves the step open: a corrected resend is accepted
+        }
+        load_writer.write(nodes::load_sample(m, loads, section->influence_length, extra, compute));
+        ++hb.samples_published;
+    };
+
+    while (!signal.requested()) {
+        const double now = nodes::now_seconds();
+        if (now >= next_heartbeat) {
+            hb.last_step = last_step;
+            hb_writer.write(hb);
+            next_heartbeat = now + 1.0;
+        }
+        waitset.wait(DDS_MSECS(250));
+        drain_gusts();
+        motions.clear();
+        motion_reader.take(motions);
+        for (const auto& m : motions) {
+            if (m.section_id == section->id) handle(m);
+            else if (!span.section(m.section_id)) ++hb.unknown_section;
+        }
+        beats.clear();
+        hb_reader.take(beats);
+        for (const auto& b : beats) {
+            if (b.node_kind == windloads_NODE_MOTION && b.state == windloads_NODE_FINISHED && finished_at_step < -1) {
+                finished_at_step = b.last_step;
+                finished_since = nodes::now_seconds();
+            }
+        }
+        // Done once every step the source sent is handled, or 5 s after it finished.
+        if (finished_at_step >= -1 && (last_step >= finished_at_step || nodes::now_seconds() - finished_since > 5.0)) break;
+    }
+    hb.state = windloads_NODE_FINISHED;
+    hb.last_step = last_step;
+    hb_writer.write(hb);
+    if (hb.rejected_duplicate || hb.rejected_out_of_order || hb.non_finite_inputs || hb.step_gaps || hb.unknown_section) {
+        std::fprintf(stderr,
+                     "windloads-section %d: %lld duplicate, %lld out-of-order, %lld non-finite, %lld gaps, %lld unknown-section samples\n",
+                     section->id, static_cast<long long>(hb.rejected_duplicate),
+                     static_cast<long long>(hb.rejected_out_of_order), static_cast<long long>(hb.non_finite_inputs),
+                     static_cast<long long>(hb.step_gaps), static_cast<long long>(hb.unknown_section));
+    }
+    return nodes::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return nodes::run_node("windloads-section", [&] { return run(argc, argv); });
+}

@@ -26,7 +26,7 @@ Pacing:
               message naming it (exit 3).
   fixed_rate  one step every 1/rate_hz seconds of wall clock, loads collected as they come.
 
-Before the first step it waits (up to max(timeout, 20 s)) for every section's heartbeat, and for
+Before the first step it waits (up to max(timeout, 5 s)) for every section's heartbeat, and for
 the recorder's with --wait-recorder, and names the ones that never appeared.
 
 Options:
@@ -40,6 +40,7 @@ Options:
   --domain N             DDS domain id (default: the span's dds.domain_id)
   --dds-config FILE      Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
   --quiet                no progress lines
+  --list-sections        print the span's section ids, one per line, and exit
   --help                 this text
 
 Prints a summary at the end; its last line is machine-readable:
@@ -51,8 +52,12 @@ int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
     const nodes::Args args(argc, argv, kUsage,
                            {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--domain", "--dds-config"},
-                           {"--wait-recorder", "--quiet"});
+                           {"--wait-recorder", "--quiet", "--list-sections"});
     const auto span = nodes::load_span(args);
+    if (args.has("--list-sections")) {
+        for (const auto& s : span.sections) std::printf("%d\n", s.id);
+        return nodes::kExitOk;
+    }
     const long steps = args.integer("--steps", span.steps);
     if (steps < 1) throw nodes::UsageError("--steps: expected >= 1");
     config::Pacing pacing = span.motion.pacing;
@@ -106,7 +111,7 @@ int run(int argc, char** argv) {
         }
         return names;
     };
-    const double discovery_timeout = std::max(span.motion.timeout, 20.0);
+    const double discovery_timeout = std::max(span.motion.timeout, 5.0);
     const bool discovered = nodes::wait_until(waitset, signal, discovery_timeout, [&] {
         read_beats();
         return alive.size() >= n_sections && recorder_alive && motion_writer.matched_readers() >= n_sections &&

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Runs a span experiment: one windloads-section process per section, the recorder and the
+# forced-motion node, on this machine; stops everything on completion or Ctrl-C (no orphans)
+# and prints the recorder's summary.  Installs and builds what is missing first.
+#
+# Usage: launch_scripts/span.sh [--span FILE] [--out DIR] [--domain N] [--dds-config FILE]
+#                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
+#   --span FILE        span config (default config/spans/akashi_8.yaml)
+#   --out DIR          where the recorder writes section_<id>.csv (default out/span)
+#   --domain N         DDS domain id (default: the span's)
+#   --dds-config FILE  Cyclone DDS XML (default config/dds/loopback.xml)
+#   --steps N, --pacing MODE   passed to windloads-motion
+#   --no-plot          skip the PNG of the recorded loads
+# Exit status: that of the motion node if it failed, else the recorder's (0 = every step recorded).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+span="$here/config/spans/akashi_8.yaml"
+out="$here/out/span"
+dds_config="$here/config/dds/loopback.xml"
+domain=()
+motion_args=()
+plot=1
+while (($#)); do
+  case "$1" in
+    --span) span="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    --domain) domain=(--domain "$2"); shift 2 ;;
+    --dds-config) dds_config="$2"; shift 2 ;;
+    --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
+    --no-plot) plot=0; shift ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
+bin="${WINDLOADS_BIN:-$here/build}"
+export CYCLONEDDS_URI="file://$dds_config"
+mkdir -p "$out/logs"
+
+pids=()
+cleanup() {
+  trap - EXIT INT TERM
+  local alive=()
+  for p in "${pids[@]}"; do kill -0 "$p" 2>/dev/null && alive+=("$p"); done
+  if ((${#alive[@]})); then
+    kill -TERM "${alive[@]}" 2>/dev/null || true
+    for _ in $(seq 50); do  # up to 5 s for a clean exit, then no mercy
+      local still=()
+      for p in "${alive[@]}"; do kill -0 "$p" 2>/dev/null && still+=("$p"); done
+      ((${#still[@]})) || break
+      sleep 0.1
+    done
+    for p in "${alive[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  fi
+  wait 2>/dev/null || true
+}
+trap cleanup EXIT
+trap 'echo "span.sh: interrupted, stopping every node" >&2; cleanup; exit 130' INT TERM
+
+sections=$("$bin/windloads-motion" --span "$span" --list-sections)
+echo "span.sh: $(wc -w <<<"$sections") sections of $span, output in $out"
+"$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
+record_pid=$!
+pids+=("$record_pid")
+for id in $sections; do
+  "$bin/windloads-section" --span "$span" --section "$id" "${domain[@]}" >"$out/logs/section_$id.log" 2>&1 &
+  pids+=($!)
+done
+"$bin/windloads-motion" --span "$span" --wait-recorder "${domain[@]}" "${motion_args[@]}" \
+  > >(tee "$out/logs/motion.log") 2>&1 &
+motion_pid=$!
+pids+=("$motion_pid")
+
+motion_status=0
+wait "$motion_pid" || motion_status=$?
+record_status=0
+if ((motion_status == 0)); then
+  wait "$record_pid" || record_status=$?
+fi
+cleanup
+cat "$out/logs/record.log"
+for id in $sections; do grep -h "windloads-section" "$out/logs/section_$id.log" 2>/dev/null || true; done
+if ((motion_status != 0)); then
+  echo "span.sh: windloads-motion failed (exit $motion_status); see $out/logs" >&2
+  exit "$motion_status"
+fi
+if ((plot)) && [[ -x /usr/bin/python3 ]]; then
+  /usr/bin/python3 "$here/src/tools/plot_span.py" "$out" || echo "span.sh: plot failed" >&2
+fi
+exit "$record_status"

@@ -1,0 +1,287 @@
+// Real processes on loopback: section nodes, the forced-motion node and the recorder.  Each test
+// has its own DDS domain id so that tests running in parallel never meet.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "config/span.hpp"
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+using namespace windloads;
+using test_support::Process;
+
+namespace {
+
+const std::string kBin = WINDLOADS_BIN_DIR;
+const std::string kConfig = WINDLOADS_CONFIG_DIR;
+
+struct Row {
+    long long step;
+    unsigned status;
+    double v[12];  // drag, lift, moment, then quasi-static, self-excited, buffeting (3 each)
+};
+
+std::vector<Row> read_records(const fs::path& csv) {
+    std::ifstream in(csv);
+    std::vector<Row> rows;
+    std::string line;
+    bool header = false;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (!header) {
+            header = true;
+            continue;
+        }
+        std::stringstream ss(line);
+        std::vector<std::string> cells;
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        if (cells.size() != 19) continue;
+        Row r{};
+        r.step = std::stoll(cells[0]);
+        for (int i = 0; i < 12; ++i) r.v[i] = std::stod(cells[static_cast<std::size_t>(3 + i)]);
+        r.status = static_cast<unsigned>(std::stoul(cells[17]));
+        rows.push_back(r);
+    }
+    return rows;
+}
+
+std::size_t line_count(const fs::path& p) {
+    std::ifstream in(p);
+    return static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+}
+
+// A span of up to four sections of different decks and motions, written to a real file.
+struct SpanFixture {
+    fs::path dir;
+    fs::path span_file;
+    int domain;
+
+    SpanFixture(const std::string& name, int domain_id, long steps, int sections, double timeout = 20.0)
+        : domain(domain_id) {
+        dir = fs::temp_directory_path() / ("windloads_it_" + name + "_" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir / "rec");
+        span_file = dir / "span.yaml";
+        std::ofstream out(span_file);
+        out << "name: " << name << "\n"
+            << "dds: {domain_id: " << domain_id << "}\n"
+            << "time_step: 0.01\nsteps: " << steps << "\n"
+            << "motion: {kind: harmonic, dof: alpha, amplitude: 0.02, frequency_hz: 0.3, ramp_periods: 1,\n"
+            << "         phase_lag_deg_per_m: 0.1, pacing: lock_step, timeout_s: " << timeout << "}\n"
+            << "sections:\n";
+        const char* rows[] = {
+            "  - {id: 1, y: 0, deck: DECKS/akashi.yaml, influence_length: 50, mean_wind_speed: 40}\n",
+            "  - {id: 2, y: 60, deck: DECKS/tsurumi.yaml, influence_length: 60, mean_wind_speed: 35, static_angle_deg: 1.5}\n",
+            "  - {id: 3, y: 120, deck: DECKS/flat_plate.yaml, influence_length: 10, mean_wind_speed: 12}\n",
+            "  - {id: 4, y: 180, deck: DECKS/akashi.yaml, influence_length: 50, mean_wind_speed: 40,\n"
+            "     motion: {dof: heave, amplitude: 0.5, phase_deg: -90}}\n"};
+        for (int i = 0; i < sections; ++i) {
+            std::string r = rows[i];
+            r.replace(r.find("DECKS"), 5, kConfig + "/decks");
+            out << r;
+        }
+    }
+    ~SpanFixture() { fs::remove_all(dir); }
+
+    std::vector<std::string> node(const std::string& exe, std::vector<std::string> more = {}) const {
+        std::vector<std::string> argv{kBin + "/" + exe, "--span", span_file.string(), "--dds-config",
+                                      kConfig + "/dds/loopback.xml"};
+        argv.insert(argv.end(), more.begin(), more.end());
+        return argv;
+    }
+    std::string log(const std::string& name) const { return (dir / (name + ".log")).string(); }
+};
+
+// Every valid recorded load equals the in-process model's for the same inputs.
+void expect_matches_offline_model(const SpanFixture& f, long steps) {
+    const auto span = config::load_span_file(f.span_file.string());
+    for (const auto& s : span.sections) {
+        const auto rows = read_records(f.dir / "rec" / ("section_" + std::to_string(s.id) + ".csv"));
+        std::vector<Row> valid;
+        for (const auto& r : rows) {
+            if (!(r.status & aero::status::invalid_mask)) valid.push_back(r);
+        }
+        ASSERT_EQ(valid.size(), static_cast<std::size_t>(steps)) << "section " << s.id;
+        const aero::SectionModel model(config::section_parameters(span, s));
+        auto state = model.initial_state();
+        double worst = 0.0;
+        for (long n = 0; n < steps; ++n) {
+            ASSERT_EQ(valid[static_cast<std::size_t>(n)].step, n) << "section " << s.id;
+            const double t = static_cast<double>(n) * span.time_step;
+            const auto m = config::section_motion(span, s, t);
+            aero::SectionInput in;
+            in.time = t;
+            in.h = m.h;
+            in.hdot = m.hdot;
+            in.alpha = m.alpha;
+            in.alphadot = m.alphadot;
+            const auto l = model.step(state, in);
+            const double expected[12] = {l.total.drag, l.total.lift, l.total.moment, l.quasi_static.drag,
+                                         l.quasi_static.lift, l.quasi_static.moment, l.self_excited.drag,
+                                         l.self_excited.lift, l.self_excited.moment, l.buffeting.drag,
+                                         l.buffeting.lift, l.buffeting.moment};
+            for (int i = 0; i < 12; ++i) {
+                const double got = valid[static_cast<std::size_t>(n)].v[i];
+                const double scale = std::max({std::abs(got), std::abs(expected[i]), 1e-300});
+                worst = std::max(worst, std::abs(got - expected[i]) / scale);
+            }
+        }
+        EXPECT_LE(worst, 1e-12) << "section " << s.id;
+    }
+}
+
+struct Span {
+    std::unique_ptr<Process> recorder;
+    std::vector<std::unique_ptr<Process>> sections;
+    std::unique_ptr<Process> motion;
+};
+
+Span start_span(const SpanFixture& f, int n_sections, std::vector<std::string> motion_args = {}) {
+    Span s;
+    s.recorder = std::make_unique<Process>(f.node("windloads-record", {"--out", (f.dir / "rec").string()}), f.log("record"));
+    for (int i = 1; i <= n_sections; ++i) {
+        s.sections.push_back(std::make_unique<Process>(f.node("windloads-section", {"--section", std::to_string(i)}),
+                                                       f.log("section_" + std::to_string(i))));
+    }
+    motion_args.push_back("--wait-recorder");
+    motion_args.push_back("--quiet");
+    s.motion = std::make_unique<Process>(f.node("windloads-motion", motion_args), f.log("motion"));
+    return s;
+}
+
+}  // namespace
+
+TEST(SpanNetwork, FourSectionLockStepRecordsEveryStepEqualToTheOfflineModel) {
+    const long steps = 3000;
+    SpanFixture f("lockstep", 21, steps, 4);
+    auto span = start_span(f, 4);
+    const auto motion = span.motion->wait(240);
+    ASSERT_TRUE(Process::exited_with(motion, 0)) << span.motion->log();
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    for (auto& s : span.sections) EXPECT_TRUE(Process::exited_with(s->wait(60), 0)) << s->log();
+    EXPECT_NE(span.recorder->log().find("record complete"), std::string::npos);
+    expect_matches_offline_model(f, steps);
+}
+
+TEST(SpanNetwork, BadSampleIsFlaggedAndLeavesTheStateClean) {
+    const long steps = 1000;
+    SpanFixture f("badsample", 22, steps, 2);
+    auto span = start_span(f, 2, {"--inject-nan", "400"});
+    ASSERT_TRUE(Process::exited_with(span.motion->wait(240), 0)) << span.motion->log();
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    for (auto& s : span.sections) {
+        ASSERT_TRUE(Process::exited_with(s->wait(60), 0)) << s->log();
+        EXPECT_NE(s->log().find("1 non-finite"), std::string::npos) << s->log();
+    }
+    for (int id : {1, 2}) {
+        const auto rows = read_records(f.dir / "rec" / ("section_" + std::to_string(id) + ".csv"));
+        std::vector<Row> invalid;
+        for (const auto& r : rows) {
+            if (r.status & aero::status::invalid_mask) invalid.push_back(r);
+        }
+        ASSERT_EQ(invalid.size(), 1u) << "section " << id;
+        EXPECT_EQ(invalid[0].step, 400);
+        EXPECT_TRUE(invalid[0].status & aero::status::non_finite_input);
+        EXPECT_TRUE(std::isnan(invalid[0].v[1]));
+    }
+    // The valid loads, before and after the bad sample, are those of a clean run.
+    expect_matches_offline_model(f, steps);
+}
+
+TEST(SpanNetwork, SigtermStopsEveryNodeCleanly) {
+    SpanFixture f("sigterm", 23, 100000000, 3);
+    auto span = start_span(f, 3);
+    const auto csv = f.dir / "rec" / "section_1.csv";
+    ASSERT_TRUE(test_support::eventually([&] { return fs::exists(csv) && line_count(csv) > 300; }, 120))
+        << span.motion->log();
+    std::vector<Process*> all{span.motion.get(), span.recorder.get()};
+    for (auto& s : span.sections) all.push_back(s.get());
+    for (auto* p : all) p->signal(SIGTERM);
+    for (auto* p : all) {
+        const auto st = p->wait(30);
+        ASSERT_TRUE(st.has_value()) << "still running after SIGTERM: pid " << p->pid();
+        EXPECT_TRUE(WIFEXITED(*st)) << "killed by a signal instead of exiting: " << p->log();
+    }
+    EXPECT_TRUE(Process::exited_with(span.motion->wait(0), 0));
+    for (auto& s : span.sections) EXPECT_TRUE(Process::exited_with(s->wait(0), 0)) << s->log();
+    // The recorder either saw the motion node's last heartbeat (every step it sent is recorded:
+    // complete, 0) or stopped first and says so (incomplete, 4).
+    const auto rec = span.recorder->wait(0);
+    const std::string log = span.recorder->log();
+    if (Process::exited_with(rec, 0)) {
+        EXPECT_NE(log.find("record complete"), std::string::npos) << log;
+    } else {
+        EXPECT_TRUE(Process::exited_with(rec, 4)) << log;
+        EXPECT_NE(log.find("INCOMPLETE"), std::string::npos) << log;
+    }
+}
+
+TEST(SpanNetwork, MissingSectionTimesOutNamingIt) {
+    SpanFixture f("missing", 24, 100, 2, 3.0);
+    Process section(f.node("windloads-section", {"--section", "1"}), f.log("section_1"));
+    Process motion(f.node("windloads-motion", {"--quiet"}), f.log("motion"));
+    const auto st = motion.wait(120);
+    EXPECT_TRUE(Process::exited_with(st, 3)) << motion.log();
+    EXPECT_NE(motion.log().find("section(s) 2"), std::string::npos) << motion.log();
+    EXPECT_EQ(motion.log().find("section(s) 1,"), std::string::npos) << motion.log();
+    section.signal(SIGTERM);
+    EXPECT_TRUE(Process::exited_with(section.wait(30), 0));
+}
+
+TEST(SpanNetwork, SpanScriptRunsAndLeavesNoProcessBehind) {
+    SpanFixture f("script", 25, 600, 2);
+    setenv("WINDLOADS_SKIP_SETUP", "1", 1);
+    setenv("WINDLOADS_BIN", kBin.c_str(), 1);
+    const std::string script = std::string(WINDLOADS_SOURCE_DIR) + "/launch_scripts/span.sh";
+    {
+        Process run({"/bin/bash", script, "--span", f.span_file.string(), "--out", (f.dir / "out").string(), "--no-plot"},
+                    f.log("span_sh"), true);
+        ASSERT_TRUE(Process::exited_with(run.wait(240), 0)) << run.log();
+        EXPECT_NE(run.log().find("record complete"), std::string::npos) << run.log();
+        EXPECT_EQ(read_records(f.dir / "out" / "section_2.csv").size(), 600u);
+        EXPECT_TRUE(test_support::eventually([&] { return ::kill(-run.pid(), 0) != 0; }, 10)) << "orphans left";
+    }
+    // Interrupted in the middle: every node stops, nothing is left of the process group.
+    SpanFixture g("script_int", 26, 100000000, 2);
+    Process run({"/bin/bash", script, "--span", g.span_file.string(), "--out", (g.dir / "out").string(), "--no-plot"},
+                g.log("span_sh"), true);
+    const auto csv = g.dir / "out" / "section_1.csv";
+    ASSERT_TRUE(test_support::eventually([&] { return fs::exists(csv) && line_count(csv) > 300; }, 120)) << run.log();
+    run.signal(SIGTERM);
+    const auto st = run.wait(60);
+    ASSERT_TRUE(st.has_value()) << run.log();
+    EXPECT_TRUE(test_support::eventually([&] { return ::kill(-run.pid(), 0) != 0; }, 15)) << "orphans left";
+}
+
+TEST(SpanNetwork, BadConfigExitsWithTwoNamingFileLineAndKey) {
+    SpanFixture f("badconfig", 27, 10, 1);
+    const std::size_t bad_line = line_count(f.span_file) + 1;
+    {
+        std::ofstream out(f.span_file, std::ios::app);
+        out << "pacing: fast\n";  // belongs in the motion block, not at the top
+    }
+    const std::string expected = "span.yaml:" + std::to_string(bad_line) + ": pacing: unknown key";
+    Process section(f.node("windloads-section", {"--section", "1"}), f.log("section"));
+    EXPECT_TRUE(Process::exited_with(section.wait(30), 2));
+    EXPECT_NE(section.log().find(expected), std::string::npos) << section.log();
+    Process motion(f.node("windloads-motion"), f.log("motion"));
+    EXPECT_TRUE(Process::exited_with(motion.wait(30), 2));
+    EXPECT_NE(motion.log().find(expected), std::string::npos) << motion.log();
+    Process record(f.node("windloads-record", {"--out", (f.dir / "rec").string()}), f.log("record"));
+    EXPECT_TRUE(Process::exited_with(record.wait(30), 2));
+    EXPECT_NE(record.log().find(expected), std::string::npos) << record.log();
+}
+
+TEST(SpanNetwork, EveryExecutableHasHelp) {
+    for (const char* exe : {"windloads-section", "windloads-motion", "windloads-record", "windloads-validate",
+                            "windloads-bench"}) {
+        Process p({kBin + "/" + exe, "--help"}, (fs::temp_directory_path() / (std::string(exe) + ".help")).string());
+        EXPECT_TRUE(Process::exited_with(p.wait(30), 0)) << exe;
+        EXPECT_NE(p.log().find("Usage"), std::string::npos) << exe;
+    }
+}

@@ -45,8 +45,8 @@ add_library(windloads_config
 target_link_libraries(windloads_config PUBLIC windloads_aero windloads_motion yaml-cpp)
 
 # Validation experiments (pure, no files).
-add_library(windloads_tools src/tools/forced_oscillation.cpp)
-target_link_libraries(windloads_tools PUBLIC windloads_aero Eigen3::Eigen)
+add_library(windloads_tools src/tools/forced_oscillation.cpp src/tools/span_records.cpp)
+target_link_libraries(windloads_tools PUBLIC windloads_aero windloads_config Eigen3::Eigen)
 
 add_executable(windloads-validate src/tools/validate_main.cpp src/tools/published_results.cpp)
 target_link_libraries(windloads-validate PRIVATE windloads_tools windloads_config)

@@ -45,10 +45,7 @@ std::complex<double> reference_response(const aero::DeckAerodynamics& deck, Forc
                                : deck.moment_slope * deck.moment_heave.frequency_response(k));
 }
 
-ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, double history_length) {
-    const double k = c.reduced_frequency;
-    if (!(k > 0.0) || !(c.step > 0.0)) throw std::invalid_argument("forced oscillation needs k > 0 and ds > 0");
-
+aero::SectionParameters case_parameters(const ForcedOscillationCase& c) {
     aero::SectionParameters p;
     p.deck = c.deck;
     p.mean_wind_speed = c.mean_wind_speed;
@@ -57,8 +54,12 @@ ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, d
     p.interpolation = c.interpolation;
     p.thesis.step = c.step;
     p.thesis.memory_length = c.thesis_memory_length;
-    const aero::SectionModel model(p);
+    return p;
+}
 
+ForcedOscillationPlan plan_forced_oscillation(const ForcedOscillationCase& c) {
+    const double k = c.reduced_frequency;
+    if (!(k > 0.0) || !(c.step > 0.0)) throw std::invalid_argument("forced oscillation needs k > 0 and ds > 0");
     // Slowest decaying term among the functions this input drives (b = 0 terms have no memory).
     double slowest = std::numeric_limits<double>::infinity();
     for (const auto* f : c.input == ForcedInput::alpha
@@ -68,45 +69,38 @@ ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, d
             if (f->term(j).b > 0.0) slowest = std::min(slowest, f->term(j).b);
         }
     }
-    ForcedOscillationResult result;
-    result.transient = c.scheme == aero::MemoryScheme::exact ? std::min(10.0 / slowest, 3000.0)
-                                                             : c.thesis_memory_length + c.step;
-    if (!std::isfinite(result.transient)) result.transient = 0.0;
+    ForcedOscillationPlan plan;
+    plan.transient = c.scheme == aero::MemoryScheme::exact ? std::min(10.0 / slowest, 3000.0)
+                                                           : c.thesis_memory_length + c.step;
+    if (!std::isfinite(plan.transient)) plan.transient = 0.0;
     const double period = 2.0 * kPi / k;
     const double periods = std::max(4.0, std::ceil(100.0 / period));
-    const auto first_fit = static_cast<long>(std::ceil(result.transient / c.step));
-    const auto fit_count = static_cast<long>(std::llround(periods * period / c.step));
-    const long total = first_fit + fit_count;
+    plan.first_fit = static_cast<long>(std::ceil(plan.transient / c.step));
+    plan.total = plan.first_fit + static_cast<long>(std::llround(periods * period / c.step));
+    return plan;
+}
 
-    const double B = c.deck.width;
-    const double U = c.mean_wind_speed;
-    const double qB = model.dynamic_pressure() * B;
+ForcedOscillationResult analyse_forced_oscillation(const ForcedOscillationCase& c, const std::vector<double>& lift,
+                                                   const std::vector<double>& moment, double dynamic_pressure,
+                                                   double history_length) {
+    const auto plan = plan_forced_oscillation(c);
+    if (lift.size() < static_cast<std::size_t>(plan.total) || moment.size() < lift.size()) {
+        throw std::invalid_argument("forced oscillation: " + std::to_string(plan.total) + " steps needed, got " +
+                                    std::to_string(lift.size()));
+    }
+    const double k = c.reduced_frequency;
+    const double qB = dynamic_pressure * c.deck.width;
+    ForcedOscillationResult result;
+    result.transient = plan.transient;
     std::vector<double> s_fit, lift_fit, moment_fit;
-    s_fit.reserve(static_cast<std::size_t>(fit_count));
-    lift_fit.reserve(s_fit.capacity());
-    moment_fit.reserve(s_fit.capacity());
-
-    aero::SectionState state = model.initial_state();
-    for (long n = 0; n < total; ++n) {
+    for (long n = 0; n < plan.total; ++n) {
         const double s = static_cast<double>(n) * c.step;
-        aero::SectionInput in;
-        in.time = s * B / (2.0 * U);
-        const double forcing = std::cos(k * s);
-        if (c.input == ForcedInput::alpha) {
-            in.alpha = forcing;
-            in.alphadot = -k * (2.0 * U / B) * std::sin(k * s);
-        } else {
-            in.hdot = U * (2.0 / B) * forcing;
-        }
-        const auto loads = model.step(state, in);
-        if (!loads.valid()) throw std::runtime_error("forced oscillation: the model rejected step " + std::to_string(n));
-        if (s < history_length) {
-            result.history.push_back({s, forcing, loads.self_excited.lift, loads.self_excited.moment});
-        }
-        if (n >= first_fit) {
+        const auto i = static_cast<std::size_t>(n);
+        if (s < history_length) result.history.push_back({s, std::cos(k * s), lift[i], moment[i]});
+        if (n >= plan.first_fit) {
             s_fit.push_back(s);
-            lift_fit.push_back(loads.self_excited.lift / qB);
-            moment_fit.push_back(loads.self_excited.moment / (qB * B));
+            lift_fit.push_back(lift[i] / qB);
+            moment_fit.push_back(moment[i] / (qB * c.deck.width));
         }
     }
     result.lift = fit_harmonic(s_fit, lift_fit, k);
@@ -114,6 +108,34 @@ ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, d
     result.lift_reference = reference_response(c.deck, c.input, true, k);
     result.moment_reference = reference_response(c.deck, c.input, false, k);
     return result;
+}
+
+ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, double history_length) {
+    const aero::SectionModel model(case_parameters(c));
+    const auto plan = plan_forced_oscillation(c);
+    const double k = c.reduced_frequency;
+    const double B = c.deck.width;
+    const double U = c.mean_wind_speed;
+    std::vector<double> lift, moment;
+    lift.reserve(static_cast<std::size_t>(plan.total));
+    moment.reserve(static_cast<std::size_t>(plan.total));
+    aero::SectionState state = model.initial_state();
+    for (long n = 0; n < plan.total; ++n) {
+        const double s = static_cast<double>(n) * c.step;
+        aero::SectionInput in;
+        in.time = s * B / (2.0 * U);
+        if (c.input == ForcedInput::alpha) {
+            in.alpha = std::cos(k * s);
+            in.alphadot = -k * (2.0 * U / B) * std::sin(k * s);
+        } else {
+            in.hdot = U * (2.0 / B) * std::cos(k * s);  // z'(s) = cos(k s)
+        }
+        const auto loads = model.step(state, in);
+        if (!loads.valid()) throw std::runtime_error("forced oscillation: the model rejected step " + std::to_string(n));
+        lift.push_back(loads.self_excited.lift);
+        moment.push_back(loads.self_excited.moment);
+    }
+    return analyse_forced_oscillation(c, lift, moment, model.dynamic_pressure(), history_length);
 }
 
 }  // namespace windloads::tools

@@ -50,6 +50,24 @@ struct ForcedOscillationResult {
 // Reference response of the case, from T(k) of the deck's functions (MODEL.md).
 std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k);
 
+// The model parameters of the case.
+aero::SectionParameters case_parameters(const ForcedOscillationCase& c);
+
+// How long to run: until the slowest memory term has faded (exact scheme: s ≈ 10 / b_min, at
+// most 3000) or past s_L (thesis scheme), then at least 4 periods and s >= 100 to fit.
+struct ForcedOscillationPlan {
+    double transient = 0.0;  // s at which the fit window starts
+    long first_fit = 0;      // first step fitted
+    long total = 0;          // steps to run
+};
+ForcedOscillationPlan plan_forced_oscillation(const ForcedOscillationCase& c);
+
+// Amplitude and phase from the self-excited lift and moment [N/m, N m/m] of steps 0..total-1
+// (step n at s = n ds), wherever they were computed: in-process or recorded from the network.
+ForcedOscillationResult analyse_forced_oscillation(const ForcedOscillationCase& c, const std::vector<double>& lift,
+                                                   const std::vector<double>& moment, double dynamic_pressure,
+                                                   double history_length = 0.0);
+
 // Runs the forced oscillation long enough for the slowest memory term to fade (exact scheme:
 // s ≈ 10 / b_min, at most 3000) or past s_L (thesis scheme), then fits at least 4 periods and s >= 100.
 ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, double history_length = 0.0);

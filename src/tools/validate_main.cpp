@@ -15,6 +15,7 @@
 #include "config/deck_loader.hpp"
 #include "tools/forced_oscillation.hpp"
 #include "tools/published_results.hpp"
+#include "tools/span_records.hpp"
 
 namespace fs = std::filesystem;
 using namespace windloads;
@@ -44,6 +45,15 @@ Options:
                         like the thesis' Figures 28-31 and 34-37, and a time history like Figure 27)
   --help                this text
 
+Through the network (launch_scripts/validate.sh drives these two):
+  --write-span DIR      write DIR/span.yaml: one section per deck and input, forced as above for
+                        the single --k and --scheme given, ds as given with a time step of 0.01 s
+  --domain N            DDS domain id written into that span (default 0)
+  --from-records DIR    analyse recorded runs instead of computing in-process: every DIR/*/span.yaml
+                        with its recorder output DIR/*/rec/section_<id>.csv. Each recorded load is
+                        replayed through the in-process model first: a relative difference above
+                        1e-12 fails the run (exit 1). Then --csv and --plots as in-process.
+
 Exit status: 0 on success, 2 on a bad option or deck file.
 )";
 
@@ -57,6 +67,9 @@ struct Options {
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;
     std::string csv;
     std::string plots;
+    std::string write_span;
+    int domain = 0;
+    std::string from_records;
 };
 
 struct UsageError : std::runtime_error {
@@ -124,18 +137,34 @@ Options parse(int argc, char** argv) {
             o.csv = value();
         } else if (arg == "--plots") {
             o.plots = value();
+        } else if (arg == "--write-span") {
+            o.write_span = value();
+        } else if (arg == "--from-records") {
+            o.from_records = value();
+        } else if (arg == "--domain") {
+            const std::string text = value();
+            char* end = nullptr;
+            const long d = std::strtol(text.c_str(), &end, 10);
+            if (end == text.c_str() || *end != '\0' || d < 0 || d > 232) {
+                throw UsageError("--domain: expected a whole number 0..232, got '" + text + "'");
+            }
+            o.domain = static_cast<int>(d);
         } else {
             throw UsageError("unknown option '" + arg + "' (see --help)");
         }
     }
     if (o.decks.empty()) o.decks = {"akashi", "tsurumi"};
     if (o.inputs.empty() || o.ks.empty() || o.schemes.empty()) throw UsageError("empty --input, --k or --scheme list");
+    if (!o.write_span.empty() && (o.ks.size() != 1 || o.schemes.size() != 1)) {
+        throw UsageError("--write-span needs exactly one --k and one --scheme");
+    }
     return o;
 }
 
 struct NamedDeck {
     std::string key;  // file stem: akashi, tsurumi, ...
     aero::DeckAerodynamics deck;
+    std::string path;
 };
 
 NamedDeck load(const std::string& name_or_path) {
@@ -143,7 +172,7 @@ NamedDeck load(const std::string& name_or_path) {
     if (path.extension() != ".yaml" && !fs::exists(path)) {
         path = fs::path(WINDLOADS_CONFIG_DIR) / "decks" / (name_or_path + ".yaml");
     }
-    return {path.stem().string(), config::load_deck_file(path.string())};
+    return {path.stem().string(), config::load_deck_file(path.string()), fs::absolute(path).string()};
 }
 
 tools::ForcedOscillationCase make_case(const aero::DeckAerodynamics& deck, tools::ForcedInput input, double k,
@@ -168,13 +197,14 @@ struct Row {
     double amplitude, phase, amplitude_ref, phase_ref;
 };
 
-void add_rows(std::vector<Row>& rows, const NamedDeck& d, tools::ForcedInput input, double k, const Options& o,
-              aero::MemoryScheme scheme, const tools::ForcedOscillationResult& r) {
-    const char* interpolation = scheme == aero::MemoryScheme::exact ? tools::name(o.interpolation) : "none";
+void add_rows(std::vector<Row>& rows, const std::string& deck_key, const tools::ForcedOscillationCase& c,
+              const tools::ForcedOscillationResult& r) {
+    const char* interpolation = c.scheme == aero::MemoryScheme::exact ? tools::name(c.interpolation) : "none";
     for (int lift = 1; lift >= 0; --lift) {
         const auto& fit = lift ? r.lift : r.moment;
         const auto ref = lift ? r.lift_reference : r.moment_reference;
-        rows.push_back({d.key, tools::name(input), lift ? "lift" : "moment", k, o.ds, tools::name(scheme), interpolation,
+        rows.push_back({deck_key, tools::name(c.input), lift ? "lift" : "moment", c.reduced_frequency, c.step,
+                        tools::name(c.scheme), interpolation,
                         fit.amplitude,
                         fit.phase, std::abs(ref), std::arg(ref)});
     }
@@ -190,8 +220,8 @@ std::vector<Row> run_cases(const std::vector<NamedDeck>& decks, const Options& o
         for (auto input : o.inputs) {
             for (double k : ks) {
                 for (auto scheme : o.schemes) {
-                    add_rows(rows, d, input, k, o, scheme,
-                             tools::run_forced_oscillation(make_case(d.deck, input, k, scheme, o)));
+                    const auto c = make_case(d.deck, input, k, scheme, o);
+                    add_rows(rows, d.key, c, tools::run_forced_oscillation(c));
                     ++done;
                     if (progress && (interactive || done % 20 == 0 || done == total)) {
                         std::fprintf(stderr, interactive ? "\r  k sweep: %zu/%zu cases" : "  k sweep: %zu/%zu cases\n", done,
@@ -260,16 +290,16 @@ void print_table(std::FILE* out, const std::vector<Row>& rows, const Options& o)
     }
 }
 
-void write_plots(const std::vector<NamedDeck>& decks, const Options& o) {
+using Histories = std::vector<std::pair<aero::MemoryScheme, std::vector<tools::HistoryPoint>>>;
+
+// CSVs and PNGs: measured points, reference curves C T(k), and a time history like Figure 27
+// (alpha = cos(0.5 s) on the first deck).
+void write_plots(const std::vector<NamedDeck>& decks, const Options& o, const std::vector<Row>& measured,
+                 const Histories& histories) {
     fs::create_directories(o.plots);
     const fs::path dir = o.plots;
-    // Measured points on a k grid like the thesis' figures.
-    std::vector<double> grid;
-    for (int i = 0; i < 12; ++i) grid.push_back(0.1 * std::pow(20.0, i / 11.0));  // 0.1 .. 2
-    grid.insert(grid.end(), o.ks.begin(), o.ks.end());  // where the thesis published numbers
-    std::sort(grid.begin(), grid.end());
     std::ofstream points(dir / "points.csv");
-    write_csv(points, run_cases(decks, o, grid, true));
+    write_csv(points, measured);
     // Reference curves C T(k).
     std::ofstream curves(dir / "curves.csv");
     curves << "deck,input,output,k,amplitude_ref,phase_ref\n";
@@ -285,12 +315,10 @@ void write_plots(const std::vector<NamedDeck>& decks, const Options& o) {
             }
         }
     }
-    // A time history like the thesis' Figure 27: first deck, alpha = cos(0.5 s), U = 20 m/s.
     std::ofstream history(dir / "history.csv");
     history << "scheme,s,alpha,lift_N_per_m,moment_Nm_per_m\n";
-    for (auto scheme : o.schemes) {
-        const auto c = make_case(decks.front().deck, tools::ForcedInput::alpha, 0.5, scheme, o);
-        for (const auto& p : tools::run_forced_oscillation(c, 60.0).history) {
+    for (const auto& [scheme, points_of_scheme] : histories) {
+        for (const auto& p : points_of_scheme) {
             history << tools::name(scheme) << ',' << p.s << ',' << p.input << ',' << p.lift << ',' << p.moment << '\n';
         }
     }
@@ -300,6 +328,121 @@ void write_plots(const std::vector<NamedDeck>& decks, const Options& o) {
     const std::string command = std::string("/usr/bin/python3 '") + WINDLOADS_PLOT_SCRIPT + "' '" + o.plots + "' '" +
                                 decks.front().deck.name + "'";
     if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
+}
+
+// The in-process k sweep behind the plots, on a grid like the thesis' figures.
+void write_in_process_plots(const std::vector<NamedDeck>& decks, const Options& o) {
+    std::vector<double> grid;
+    for (int i = 0; i < 12; ++i) grid.push_back(0.1 * std::pow(20.0, i / 11.0));  // 0.1 .. 2
+    grid.insert(grid.end(), o.ks.begin(), o.ks.end());  // where the thesis published numbers
+    std::sort(grid.begin(), grid.end());
+    Histories histories;
+    for (auto scheme : o.schemes) {
+        const auto c = make_case(decks.front().deck, tools::ForcedInput::alpha, 0.5, scheme, o);
+        histories.push_back({scheme, tools::run_forced_oscillation(c, 60.0).history});
+    }
+    write_plots(decks, o, run_cases(decks, o, grid, true), histories);
+}
+
+constexpr double kNetworkTimeStep = 0.01;  // [s]
+
+// One section per deck and input; U chosen so that ds = 2 U dt / B is the requested step, which
+// makes k = omega dt / ds the same for every deck at one motion frequency.
+void write_validation_span(const std::vector<NamedDeck>& decks, const Options& o) {
+    const double k = o.ks.front();
+    const auto scheme = o.schemes.front();
+    const double omega = k * o.ds / kNetworkTimeStep;
+    long steps = 0;
+    std::ostringstream sections;
+    sections.precision(17);
+    int id = 0;
+    for (const auto& d : decks) {
+        for (auto input : o.inputs) {
+            steps = std::max(steps, tools::plan_forced_oscillation(make_case(d.deck, input, k, scheme, o)).total);
+            const double U = o.ds * d.deck.width / (2.0 * kNetworkTimeStep);
+            // alpha = cos(k s), or z'(s) = cos(k s): h = sin(k s)/k = (1/k) cos(omega t - 90°)
+            ++id;
+            sections << "  - {id: " << id << ", y: " << 100 * id << ", deck: '" << d.path
+                     << "', influence_length: 1, mean_wind_speed: " << U << ",\n     motion: {dof: " << tools::name(input)
+                     << ", amplitude: " << (input == tools::ForcedInput::alpha ? 1.0 : 1.0 / k)
+                     << ", phase_deg: " << (input == tools::ForcedInput::alpha ? 0 : -90) << "}}\n";
+        }
+    }
+    fs::create_directories(o.write_span);
+    std::ofstream out(fs::path(o.write_span) / "span.yaml");
+    out.precision(17);
+    out << "# The thesis' chapter VII validation through the network (written by windloads-validate).\n"
+        << "name: validation_" << tools::name(scheme) << "_k" << k << "\n"
+        << "dds: {domain_id: " << o.domain << "}\n"
+        << "air_density: 1.2\n"
+        << "time_step: " << kNetworkTimeStep << "\n"
+        << "steps: " << steps << "\n"
+        << "model: {memory: " << tools::name(scheme) << ", interpolation: " << tools::name(o.interpolation)
+        << ", thesis_memory_length: " << o.memory_length << "}\n"
+        << "motion: {kind: harmonic, amplitude: 1, frequency_hz: " << omega / (2.0 * kPi)
+        << ", pacing: lock_step, timeout_s: 30}\n"
+        << "sections:\n"
+        << sections.str();
+    if (!out) throw std::runtime_error("cannot write " + (fs::path(o.write_span) / "span.yaml").string());
+    std::printf("%s/span.yaml: %d sections, %ld steps\n", o.write_span.c_str(), id, steps);
+}
+
+// Recorded runs: replay check, then amplitude and phase as in-process.
+struct RecordedRuns {
+    std::vector<NamedDeck> decks;
+    std::vector<Row> rows;
+    Histories histories;
+    double worst_difference = 0.0;
+};
+
+RecordedRuns analyse_records(const Options& o) {
+    RecordedRuns runs;
+    std::vector<fs::path> dirs;
+    for (const auto& e : fs::directory_iterator(o.from_records)) {
+        if (fs::exists(e.path() / "span.yaml")) dirs.push_back(e.path());
+    }
+    std::sort(dirs.begin(), dirs.end());
+    if (dirs.empty()) throw std::runtime_error(o.from_records + ": no recorded run (*/span.yaml)");
+    for (const auto& dir : dirs) {
+        const auto span = config::load_span_file((dir / "span.yaml").string());
+        for (const auto& s : span.sections) {
+            const auto valid = tools::valid_loads(
+                tools::read_load_csv((dir / "rec" / ("section_" + std::to_string(s.id) + ".csv")).string()));
+            const double difference = tools::replay_difference(span, s, valid);
+            runs.worst_difference = std::max(runs.worst_difference, difference);
+
+            tools::ForcedOscillationCase c;
+            c.deck = s.deck;
+            c.input = s.motion.dof == motion::DegreeOfFreedom::heave ? tools::ForcedInput::heave : tools::ForcedInput::alpha;
+            c.mean_wind_speed = s.mean_wind_speed;
+            c.air_density = span.air_density;
+            c.step = 2.0 * s.mean_wind_speed * span.time_step / s.deck.width;
+            c.reduced_frequency = span.motion.omega * s.deck.width / (2.0 * s.mean_wind_speed);
+            c.scheme = span.scheme;
+            c.interpolation = span.interpolation;
+            c.thesis_memory_length = span.thesis_memory_length;
+            std::vector<double> lift, moment;
+            for (const auto& r : valid) {
+                lift.push_back(r.lift_self_excited());
+                moment.push_back(r.moment_self_excited());
+            }
+            const std::string key = fs::path(s.deck_file).stem().string();
+            const bool history = runs.histories.size() < 2 && c.input == tools::ForcedInput::alpha &&
+                                 std::abs(c.reduced_frequency - 0.5) < 1e-9 && (runs.decks.empty() || key == runs.decks.front().key);
+            const auto result = tools::analyse_forced_oscillation(c, lift, moment, 0.5 * c.air_density * c.mean_wind_speed *
+                                                                                      c.mean_wind_speed, history ? 60.0 : 0.0);
+            if (history) runs.histories.push_back({c.scheme, result.history});
+            add_rows(runs.rows, key, c, result);
+            if (std::none_of(runs.decks.begin(), runs.decks.end(), [&](const NamedDeck& d) { return d.key == key; })) {
+                runs.decks.push_back({key, s.deck, s.deck_file});
+            }
+            std::printf("%s section %d (%s, %s, k = %g): %zu steps recorded, largest difference from the in-process "
+                        "model %.3g\n",
+                        dir.filename().c_str(), s.id, key.c_str(), tools::name(c.input), c.reduced_frequency, valid.size(),
+                        difference);
+        }
+    }
+    return runs;
 }
 
 }  // namespace
@@ -315,7 +458,19 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        const auto rows = run_cases(decks, o, o.ks, false);
+        if (!o.write_span.empty()) {
+            write_validation_span(decks, o);
+            return 0;
+        }
+        std::vector<Row> rows;
+        RecordedRuns recorded;
+        if (!o.from_records.empty()) {
+            recorded = analyse_records(o);
+            rows = recorded.rows;
+            decks = recorded.decks;
+        } else {
+            rows = run_cases(decks, o, o.ks, false);
+        }
         std::FILE* table = o.csv == "-" ? stderr : stdout;
         print_table(table, rows, o);
         if (o.csv == "-") {
@@ -326,8 +481,14 @@ int main(int argc, char** argv) {
             write_csv(out, rows);
         }
         if (!o.plots.empty()) {
-            write_plots(decks, o);
+            if (o.from_records.empty()) write_in_process_plots(decks, o);
+            else write_plots(decks, o, rows, recorded.histories);
             std::fprintf(table, "\nPlots and their data written to %s\n", o.plots.c_str());
+        }
+        if (!o.from_records.empty()) {
+            std::fprintf(table, "\nLoads through DDS vs the in-process model, largest relative difference: %.3g (bound 1e-12)\n",
+                         recorded.worst_difference);
+            if (!(recorded.worst_difference <= 1e-12)) return 1;
         }
     } catch (const std::exception& e) {
         std::fprintf(stderr, "windloads-validate: %s\n", e.what());

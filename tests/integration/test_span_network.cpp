@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "config/span.hpp"
+#include "tools/span_records.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -20,34 +21,8 @@ namespace {
 const std::string kBin = WINDLOADS_BIN_DIR;
 const std::string kConfig = WINDLOADS_CONFIG_DIR;
 
-struct Row {
-    long long step;
-    unsigned status;
-    double v[12];  // drag, lift, moment, then quasi-static, self-excited, buffeting (3 each)
-};
-
-std::vector<Row> read_records(const fs::path& csv) {
-    std::ifstream in(csv);
-    std::vector<Row> rows;
-    std::string line;
-    bool header = false;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        if (!header) {
-            header = true;
-            continue;
-        }
-        std::stringstream ss(line);
-        std::vector<std::string> cells;
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-        if (cells.size() != 19) continue;
-        Row r{};
-        r.step = std::stoll(cells[0]);
-        for (int i = 0; i < 12; ++i) r.v[i] = std::stod(cells[static_cast<std::size_t>(3 + i)]);
-        r.status = static_cast<unsigned>(std::stoul(cells[17]));
-        rows.push_back(r);
-    }
-    return rows;
+std::vector<tools::RecordedLoad> read_section(const fs::path& dir, int id) {
+    return tools::read_load_csv((dir / ("section_" + std::to_string(id) + ".csv")).string());
 }
 
 std::size_t line_count(const fs::path& p) {
@@ -101,37 +76,9 @@ struct SpanFixture {
 void expect_matches_offline_model(const SpanFixture& f, long steps) {
     const auto span = config::load_span_file(f.span_file.string());
     for (const auto& s : span.sections) {
-        const auto rows = read_records(f.dir / "rec" / ("section_" + std::to_string(s.id) + ".csv"));
-        std::vector<Row> valid;
-        for (const auto& r : rows) {
-            if (!(r.status & aero::status::invalid_mask)) valid.push_back(r);
-        }
+        const auto valid = tools::valid_loads(read_section(f.dir / "rec", s.id));
         ASSERT_EQ(valid.size(), static_cast<std::size_t>(steps)) << "section " << s.id;
-        const aero::SectionModel model(config::section_parameters(span, s));
-        auto state = model.initial_state();
-        double worst = 0.0;
-        for (long n = 0; n < steps; ++n) {
-            ASSERT_EQ(valid[static_cast<std::size_t>(n)].step, n) << "section " << s.id;
-            const double t = static_cast<double>(n) * span.time_step;
-            const auto m = config::section_motion(span, s, t);
-            aero::SectionInput in;
-            in.time = t;
-            in.h = m.h;
-            in.hdot = m.hdot;
-            in.alpha = m.alpha;
-            in.alphadot = m.alphadot;
-            const auto l = model.step(state, in);
-            const double expected[12] = {l.total.drag, l.total.lift, l.total.moment, l.quasi_static.drag,
-                                         l.quasi_static.lift, l.quasi_static.moment, l.self_excited.drag,
-                                         l.self_excited.lift, l.self_excited.moment, l.buffeting.drag,
-                                         l.buffeting.lift, l.buffeting.moment};
-            for (int i = 0; i < 12; ++i) {
-                const double got = valid[static_cast<std::size_t>(n)].v[i];
-                const double scale = std::max({std::abs(got), std::abs(expected[i]), 1e-300});
-                worst = std::max(worst, std::abs(got - expected[i]) / scale);
-            }
-        }
-        EXPECT_LE(worst, 1e-12) << "section " << s.id;
+        EXPECT_LE(tools::replay_difference(span, s, valid), 1e-12) << "section " << s.id;
     }
 }
 
@@ -179,15 +126,14 @@ TEST(SpanNetwork, BadSampleIsFlaggedAndLeavesTheStateClean) {
         EXPECT_NE(s->log().find("1 non-finite"), std::string::npos) << s->log();
     }
     for (int id : {1, 2}) {
-        const auto rows = read_records(f.dir / "rec" / ("section_" + std::to_string(id) + ".csv"));
-        std::vector<Row> invalid;
-        for (const auto& r : rows) {
-            if (r.status & aero::status::invalid_mask) invalid.push_back(r);
+        std::vector<tools::RecordedLoad> invalid;
+        for (const auto& r : read_section(f.dir / "rec", id)) {
+            if (!r.valid()) invalid.push_back(r);
         }
         ASSERT_EQ(invalid.size(), 1u) << "section " << id;
         EXPECT_EQ(invalid[0].step, 400);
         EXPECT_TRUE(invalid[0].status & aero::status::non_finite_input);
-        EXPECT_TRUE(std::isnan(invalid[0].v[1]));
+        EXPECT_TRUE(std::isnan(invalid[0].loads[1]));
     }
     // The valid loads, before and after the bad sample, are those of a clean run.
     expect_matches_offline_model(f, steps);
@@ -243,7 +189,7 @@ TEST(SpanNetwork, SpanScriptRunsAndLeavesNoProcessBehind) {
                     f.log("span_sh"), true);
         ASSERT_TRUE(Process::exited_with(run.wait(240), 0)) << run.log();
         EXPECT_NE(run.log().find("record complete"), std::string::npos) << run.log();
-        EXPECT_EQ(read_records(f.dir / "out" / "section_2.csv").size(), 600u);
+        EXPECT_EQ(read_section(f.dir / "out", 2).size(), 600u);
         EXPECT_TRUE(test_support::eventually([&] { return ::kill(-run.pid(), 0) != 0; }, 10)) << "orphans left";
     }
     // Interrupted in the middle: every node stops, nothing is left of the process group.

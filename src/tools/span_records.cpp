@@ -1,0 +1,88 @@
+#include "tools/span_records.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace windloads::tools {
+
+bool RecordedLoad::valid() const { return (status & aero::status::invalid_mask) == 0; }
+
+std::vector<RecordedLoad> read_load_csv(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot open");
+    std::vector<RecordedLoad> rows;
+    std::string line;
+    bool header = false;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#') continue;
+        if (!header) {
+            header = true;
+            continue;
+        }
+        std::stringstream ss(line);
+        std::vector<std::string> cells;
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        if (cells.size() != 19) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 19 columns");
+        try {
+            RecordedLoad r;
+            r.step = std::stoll(cells[0]);
+            r.iteration = std::stoi(cells[1]);
+            r.time = std::stod(cells[2]);
+            for (std::size_t i = 0; i < 12; ++i) r.loads[i] = std::stod(cells[3 + i]);
+            r.influence_length = std::stod(cells[15]);
+            r.effective_angle = std::stod(cells[16]);
+            r.status = static_cast<unsigned>(std::stoul(cells[17]));
+            r.compute_time = std::stod(cells[18]);
+            rows.push_back(r);
+        } catch (const std::exception&) {
+            throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number in the row");
+        }
+    }
+    return rows;
+}
+
+std::vector<RecordedLoad> valid_loads(const std::vector<RecordedLoad>& rows) {
+    std::vector<RecordedLoad> valid;
+    std::copy_if(rows.begin(), rows.end(), std::back_inserter(valid), [](const RecordedLoad& r) { return r.valid(); });
+    return valid;
+}
+
+double replay_difference(const config::SpanConfig& span, const config::SectionConfig& section,
+                         const std::vector<RecordedLoad>& valid) {
+    const aero::SectionModel model(config::section_parameters(span, section));
+    auto state = model.initial_state();
+    double worst = 0.0;
+    for (std::size_t n = 0; n < valid.size(); ++n) {
+        if (valid[n].step != static_cast<long long>(n)) {
+            throw std::runtime_error("section " + std::to_string(section.id) + ": recorded step " +
+                                     std::to_string(valid[n].step) + " where step " + std::to_string(n) + " was due");
+        }
+        // The motion node's time stamp and motion, as it computed them.
+        const double t = static_cast<double>(n) * span.time_step;
+        const auto m = config::section_motion(span, section, t);
+        aero::SectionInput in;
+        in.time = t;
+        in.h = m.h;
+        in.hdot = m.hdot;
+        in.alpha = m.alpha;
+        in.alphadot = m.alphadot;
+        const auto l = model.step(state, in);
+        const std::array<double, 12> expected{l.total.drag,        l.total.lift,        l.total.moment,
+                                              l.quasi_static.drag, l.quasi_static.lift, l.quasi_static.moment,
+                                              l.self_excited.drag, l.self_excited.lift, l.self_excited.moment,
+                                              l.buffeting.drag,    l.buffeting.lift,    l.buffeting.moment};
+        for (std::size_t i = 0; i < 12; ++i) {
+            const double got = valid[n].loads[i];
+            const double scale = std::max({std::abs(got), std::abs(expected[i]), 1e-300});
+            worst = std::max(worst, std::abs(got - expected[i]) / scale);
+        }
+    }
+    return worst;
+}
+
+}  // namespace windloads::tools

@@ -1,0 +1,40 @@
+// The recorder's CSV files, read back, and their replay through the in-process model: the check
+// that loads which crossed DDS are the model's loads for the same inputs.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "config/span.hpp"
+
+namespace windloads::tools {
+
+struct RecordedLoad {
+    long long step = 0;
+    int iteration = 0;
+    double time = 0.0;
+    // drag, lift, moment totals, then quasi-static, self-excited and buffeting (drag, lift, moment each)
+    std::array<double, 12> loads{};
+    double influence_length = 0.0, effective_angle = 0.0;
+    unsigned status = 0;
+    double compute_time = 0.0;
+    bool valid() const;
+    double lift_self_excited() const { return loads[7]; }
+    double moment_self_excited() const { return loads[8]; }
+};
+
+// Reads DIR/section_<id>.csv as windloads-record writes it; throws std::runtime_error naming the
+// file and line of a malformed row.
+std::vector<RecordedLoad> read_load_csv(const std::string& path);
+
+// The valid rows only, in file order.
+std::vector<RecordedLoad> valid_loads(const std::vector<RecordedLoad>& rows);
+
+// Runs the span's forced motion for the section through the in-process model and returns the
+// largest relative difference, over all twelve load values, from the valid records (which must
+// be steps 0, 1, 2, ... in order; throws std::runtime_error otherwise).
+double replay_difference(const config::SpanConfig& span, const config::SectionConfig& section,
+                         const std::vector<RecordedLoad>& valid);
+
+}  // namespace windloads::tools

@@ -74,7 +74,11 @@ SectionConfig read_section(const YAML::Node& node, const std::string& file, std:
     const YAML::Node deck = m.required("deck");
     if (!deck.IsScalar()) m.fail(deck, "deck", "expected a deck name or file");
     s.deck_file = resolve_deck(file, deck.Scalar());
-    s.deck = load_deck_file(s.deck_file);
+    try {
+        s.deck = load_deck_file(s.deck_file);
+    } catch (const ConfigError& e) {
+        m.fail(deck, "deck", e.what());
+    }
     s.influence_length = positive(m, "influence_length");
     s.mean_wind_speed = positive(m, "mean_wind_speed");
     s.static_angle = optional_number(m, "static_angle_deg", 0.0) * kDegree;

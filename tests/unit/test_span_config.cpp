@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "config/span.hpp"
+#include "motion/forced_motion.hpp"
+
+using namespace windloads;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+fs::path write_span(const std::string& name, const std::string& text) {
+    const auto dir = fs::temp_directory_path() / ("windloads_span_" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const auto path = dir / name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+std::string base(const std::string& motion_extra = "", const std::string& section_extra = "") {
+    return "name: t\n"
+           "time_step: 0.02\n"
+           "steps: 100\n"
+           "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, reduced_frequency: 0.2" + motion_extra + "}\n"
+           "sections:\n"
+           "  - {id: 3, y: 10, deck: " WINDLOADS_CONFIG_DIR "/decks/akashi.yaml, influence_length: 20, "
+           "mean_wind_speed: 30" + section_extra + "}\n";
+}
+
+std::string error_of(const std::string& text) {
+    try {
+        config::load_span_file(write_span("bad.yaml", text).string());
+    } catch (const config::ConfigError& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(SpanConfig, ShippedDefaultSpanHasEightAkashiSections) {
+    const auto span = config::load_span_file(WINDLOADS_CONFIG_DIR "/spans/akashi_8.yaml");
+    ASSERT_EQ(span.sections.size(), 8u);
+    for (const auto& s : span.sections) EXPECT_DOUBLE_EQ(s.deck.width, 35.5);
+    EXPECT_EQ(span.motion.pacing, config::Pacing::lock_step);
+    EXPECT_EQ(span.topics.load, "windloads_load");
+}
+
+TEST(SpanConfig, ReducedFrequencyIsThatOfTheFirstSection) {
+    const auto span = config::load_span_file(write_span("k.yaml", base()).string());
+    // k = omega B / (2U)
+    EXPECT_NEAR(span.motion.omega * 35.5 / (2.0 * 30.0), 0.2, 1e-15);
+    const auto p = config::section_parameters(span, span.sections.front());
+    EXPECT_NEAR(p.thesis.step, 2.0 * 30.0 * 0.02 / 35.5, 1e-15);  // ds of the time step
+    EXPECT_DOUBLE_EQ(p.influence_length, 20.0);
+}
+
+TEST(SpanConfig, SectionMotionAddsStaticAngleOverridesAndSpanwiseLag) {
+    const auto span = config::load_span_file(
+        write_span("m.yaml", base(", phase_lag_deg_per_m: 2", ", static_angle_deg: 1.5, motion: {phase_deg: 30}"))
+            .string());
+    const auto& s = span.sections.front();
+    const double t = 0.37;
+    const auto m = config::section_motion(span, s, t);
+    const double phase = (30.0 - 2.0 * 10.0) * kPi / 180.0;
+    EXPECT_NEAR(m.alpha, 1.5 * kPi / 180.0 + 0.01 * std::cos(span.motion.omega * t + phase), 1e-15);
+    EXPECT_NEAR(m.alphadot, -0.01 * span.motion.omega * std::sin(span.motion.omega * t + phase), 1e-15);
+    EXPECT_DOUBLE_EQ(m.h, 0.0);
+}
+
+TEST(SpanConfig, ErrorsNameFileLineAndKey) {
+    EXPECT_NE(error_of(base() + "extra: 1\n").find("bad.yaml:7: extra: unknown key"), std::string::npos);
+    EXPECT_NE(error_of(base(", frequency_hz: 1")).find("exactly one of"), std::string::npos);
+    EXPECT_NE(error_of(base(", pacing: fast")).find("bad.yaml:4: motion.pacing: expected one of lock_step, fixed_rate"),
+              std::string::npos)
+        << error_of(base(", pacing: fast"));
+    const auto zero_u = error_of(base().replace(base().find("mean_wind_speed: 30"), 19, "mean_wind_speed: 0"));
+    EXPECT_NE(zero_u.find("bad.yaml:6: sections[0].mean_wind_speed: must be > 0"), std::string::npos) << zero_u;
+    auto twice = base() + "  - {id: 3, y: 20, deck: " WINDLOADS_CONFIG_DIR "/decks/tsurumi.yaml, influence_length: 20, "
+                          "mean_wind_speed: 30}\n";
+    EXPECT_NE(error_of(twice).find("appears twice"), std::string::npos) << error_of(twice);
+    const auto missing_deck = error_of(base().replace(base().find(WINDLOADS_CONFIG_DIR "/decks/akashi.yaml"),
+                                                      std::string(WINDLOADS_CONFIG_DIR "/decks/akashi.yaml").size(),
+                                                      "/nonexistent/deck.yaml"));
+    EXPECT_NE(missing_deck.find("bad.yaml:6: sections[0].deck: /nonexistent/deck.yaml: cannot open"), std::string::npos)
+        << missing_deck;
+    EXPECT_NE(error_of(base().replace(base().find("steps: 100"), 10, "steps: 1.5")).find("steps: expected a whole number"),
+              std::string::npos);
+}
+
+TEST(ForcedMotion, HarmonicRampStartsAtRestAndRateIsTheDerivative) {
+    motion::HarmonicForcing f;
+    f.dof = motion::DegreeOfFreedom::heave;
+    f.amplitude = 0.3;
+    f.omega = 2.0;
+    f.phase = 0.4;
+    f.ramp_duration = 5.0;
+    const auto at0 = motion::harmonic_motion(f, 0.0);
+    EXPECT_DOUBLE_EQ(at0.h, 0.0);
+    EXPECT_NEAR(at0.hdot, 0.0, 1e-15);  // no jump in the rate either
+    for (double t : {0.7, 3.1, 4.99, 5.0, 9.3}) {
+        const double e = 1e-6;
+        const double numeric = (motion::harmonic_motion(f, t + e).h - motion::harmonic_motion(f, t - e).h) / (2 * e);
+        EXPECT_NEAR(motion::harmonic_motion(f, t).hdot, numeric, 1e-7) << "t = " << t;
+    }
+    EXPECT_NEAR(motion::harmonic_motion(f, 9.3).h, 0.3 * std::cos(2.0 * 9.3 + 0.4), 1e-15);
+}
+
+TEST(ForcedMotion, TableInterpolatesAndRejectsNonIncreasingTime) {
+    const motion::MotionTable table({0.0, 1.0}, {{0, 0, 0, 0}, {1.0, 2.0, 0.1, 0.2}});
+    const auto m = table.at(0.25);
+    EXPECT_DOUBLE_EQ(m.h, 0.25);
+    EXPECT_DOUBLE_EQ(m.alphadot, 0.05);
+    EXPECT_DOUBLE_EQ(table.at(7.0).alpha, 0.1);  // held at the end
+    EXPECT_THROW(motion::MotionTable({0.0, 0.0}, {{}, {}}), std::invalid_argument);
+}
+
+TEST(ForcedMotion, CsvFileErrorsNameTheLine) {
+    const auto good = write_span("motion.csv", "# comment\ntime,h,hdot,alpha,alphadot\n0,0,0,0,0\n0.5,0.1,0.2,0.01,0.02\n");
+    EXPECT_DOUBLE_EQ(config::load_motion_csv(good.string()).at(0.25).h, 0.05);
+    const auto bad = write_span("bad.csv", "time,h,hdot,alpha,alphadot\n0,0,0,0,0\n0.5,0.1,nan,0.01,0.02\n");
+    try {
+        config::load_motion_csv(bad.string());
+        FAIL() << "no error";
+    } catch (const config::ConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.csv:3:"), std::string::npos) << e.what();
+    }
+}

@@ -327,6 +327,7 @@ void write_plots(const std::vector<NamedDeck>& decks, const Options& o, const st
     history.close();
     const std::string command = std::string("/usr/bin/python3 '") + WINDLOADS_PLOT_SCRIPT + "' '" + o.plots + "' '" +
                                 decks.front().deck.name + "'";
+    std::fflush(nullptr);  // our table before the script's lines
     if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
 }
 

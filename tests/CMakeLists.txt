@@ -14,8 +14,8 @@ target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_con
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(windloads-integration-tests integration/test_span_network.cpp)
-target_link_libraries(windloads-integration-tests PRIVATE windloads_tools GTest::gtest_main)
+add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp)
+target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds GTest::gtest_main)
 target_compile_definitions(windloads-integration-tests PRIVATE
   WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

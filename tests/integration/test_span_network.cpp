@@ -231,3 +231,30 @@ TEST(SpanNetwork, EveryExecutableHasHelp) {
         EXPECT_NE(p.log().find("Usage"), std::string::npos) << exe;
     }
 }
+
+TEST(SpanNetwork, FixedRateCsvPlaybackIsRecordedCompletely) {
+    SpanFixture f("fixedrate", 29, 400, 2);
+    {
+        // Replace the harmonic motion by a recorded time history, played at 200 steps/s.
+        std::ofstream csv(f.dir / "motion.csv");
+        csv << "# a test history\ntime,h,hdot,alpha,alphadot\n";
+        csv.precision(17);
+        for (int i = 0; i <= 500; ++i) {
+            const double t = 0.01 * i;
+            csv << t << ',' << 0.1 * std::sin(t) << ',' << 0.1 * std::cos(t) << ',' << 0.01 * std::sin(2 * t) << ','
+                << 0.02 * std::cos(2 * t) << '\n';
+        }
+        std::string text = test_support::read_text(f.span_file.string());
+        const auto a = text.find("motion: {");
+        const auto b = text.find("}\n", a);
+        text.replace(a, b + 2 - a, "motion: {kind: csv, csv: motion.csv, pacing: fixed_rate, rate_hz: 200, timeout_s: 20}\n");
+        std::ofstream(f.span_file) << text;
+    }
+    auto span = start_span(f, 2);
+    ASSERT_TRUE(Process::exited_with(span.motion->wait(240), 0)) << span.motion->log();
+    EXPECT_NE(span.motion->log().find("fixed-rate pacing"), std::string::npos) << span.motion->log();
+    EXPECT_EQ(span.motion->log().find("missing"), std::string::npos) << span.motion->log();
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    for (auto& s : span.sections) EXPECT_TRUE(Process::exited_with(s->wait(60), 0)) << s->log();
+    expect_matches_offline_model(f, 400);
+}

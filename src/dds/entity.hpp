@@ -51,7 +51,8 @@ public:
     explicit Participant(dds_domainid_t domain);
 };
 
-// Maps a generated (idlc) type to its topic descriptor; specialised in topics.hpp.
+// Maps a generated (idlc) type to its topic descriptor and to the QoS of its readers and
+// writers; specialised in topics.hpp.
 template <typename T>
 struct TopicDescriptor;
 
@@ -66,8 +67,9 @@ public:
 template <typename T>
 class Writer : public Entity {
 public:
-    Writer(const Participant& participant, const Topic<T>& topic, const dds_qos_t* qos)
-        : Entity(check(dds_create_writer(participant.handle(), topic.handle(), qos, nullptr), "dds_create_writer")) {}
+    Writer(const Participant& participant, const Topic<T>& topic)
+        : Entity(check(dds_create_writer(participant.handle(), topic.handle(), TopicDescriptor<T>::qos().get(), nullptr),
+                       "dds_create_writer")) {}
     void write(const T& sample) const { check(dds_write(handle(), &sample), "dds_write"); }
     std::uint32_t matched_readers() const {
         dds_publication_matched_status_t st;
@@ -79,8 +81,9 @@ public:
 template <typename T>
 class Reader : public Entity {
 public:
-    Reader(const Participant& participant, const Topic<T>& topic, const dds_qos_t* qos)
-        : Entity(check(dds_create_reader(participant.handle(), topic.handle(), qos, nullptr), "dds_create_reader")) {}
+    Reader(const Participant& participant, const Topic<T>& topic)
+        : Entity(check(dds_create_reader(participant.handle(), topic.handle(), TopicDescriptor<T>::qos().get(), nullptr),
+                       "dds_create_reader")) {}
 
     // Takes every available sample with valid data and appends it to out; returns how many.
     std::size_t take(std::vector<T>& out) const {

@@ -6,23 +6,6 @@
 
 namespace windloads::dds {
 
-template <>
-struct TopicDescriptor<windloads_Motion> {
-    static const dds_topic_descriptor_t& get() { return windloads_Motion_desc; }
-};
-template <>
-struct TopicDescriptor<windloads_Gust> {
-    static const dds_topic_descriptor_t& get() { return windloads_Gust_desc; }
-};
-template <>
-struct TopicDescriptor<windloads_Load> {
-    static const dds_topic_descriptor_t& get() { return windloads_Load_desc; }
-};
-template <>
-struct TopicDescriptor<windloads_Heartbeat> {
-    static const dds_topic_descriptor_t& get() { return windloads_Heartbeat_desc; }
-};
-
 // Motion: reliable (a lost step would stall a lock-step loop or skip a structural step), volatile
 // (a late joiner must not replay old steps into a running model), keep-last 64 per section: a
 // fixed-rate source may run a few samples ahead of a busy section without loss.
@@ -37,5 +20,26 @@ Qos load_qos();
 // silent or dead node.  Only here, not on the data topics: a data deadline would fire whenever a
 // structural solver takes long over a step, which is not a fault.
 Qos heartbeat_qos();
+
+template <>
+struct TopicDescriptor<windloads_Motion> {
+    static const dds_topic_descriptor_t& get() { return windloads_Motion_desc; }
+    static Qos qos() { return motion_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_Gust> {
+    static const dds_topic_descriptor_t& get() { return windloads_Gust_desc; }
+    static Qos qos() { return gust_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_Load> {
+    static const dds_topic_descriptor_t& get() { return windloads_Load_desc; }
+    static Qos qos() { return load_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_Heartbeat> {
+    static const dds_topic_descriptor_t& get() { return windloads_Heartbeat_desc; }
+    static Qos qos() { return heartbeat_qos(); }
+};
 
 }  // namespace windloads::dds

@@ -72,21 +72,14 @@ int run(int argc, char** argv) {
     const long inject_at = args.integer("--inject-nan", -1);
     const bool quiet = args.has("--quiet");
 
-    nodes::Network net(span, nodes::domain_of(args, span));
-    const auto motion_qos = dds::motion_qos();
-    const auto load_qos = dds::load_qos();
-    const auto hb_qos = dds::heartbeat_qos();
-    const dds::Writer<windloads_Motion> motion_writer(net.participant, net.motion, motion_qos.get());
-    const dds::Reader<windloads_Load> load_reader(net.participant, net.load, load_qos.get());
-    const dds::Writer<windloads_Heartbeat> hb_writer(net.participant, net.heartbeat, hb_qos.get());
-    const dds::Reader<windloads_Heartbeat> hb_reader(net.participant, net.heartbeat, hb_qos.get());
-    const dds::GuardCondition shutdown(net.participant);
-    signal.connect(shutdown);
-    const dds::WaitSet waitset(net.participant);
-    const dds::ReadCondition load_ready(load_reader), hb_ready(hb_reader);
-    waitset.attach(shutdown, 0);
-    waitset.attach(load_ready, 1);
-    waitset.attach(hb_ready, 2);
+    nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
+    const dds::Writer<windloads_Motion> motion_writer(node.participant, node.motion);
+    const dds::Reader<windloads_Load> load_reader(node.participant, node.load);
+    const dds::ReadCondition load_ready(load_reader);
+    node.waitset.attach(load_ready, 2);
+    const auto& waitset = node.waitset;
+    const auto& hb_writer = node.heartbeat_writer;
+    const auto& hb_reader = node.heartbeat_reader;
 
     const std::size_t n_sections = span.sections.size();
     auto hb = nodes::heartbeat(windloads_NODE_MOTION, -1, windloads_NODE_STARTING);

@@ -72,12 +72,21 @@ int run_node(const char* name, const std::function<int()>& body) {
     }
 }
 
-Network::Network(const config::SpanConfig& span, int domain)
+NodeContext::NodeContext(const config::SpanConfig& span, int domain, dds::ShutdownSignal& signal)
     : participant(static_cast<dds_domainid_t>(domain)),
       motion(participant, span.topics.motion),
       gust(participant, span.topics.gust),
       load(participant, span.topics.load),
-      heartbeat(participant, span.topics.heartbeat) {}
+      heartbeat(participant, span.topics.heartbeat),
+      heartbeat_writer(participant, heartbeat),
+      heartbeat_reader(participant, heartbeat),
+      shutdown(participant),
+      waitset(participant),
+      heartbeat_ready(heartbeat_reader) {
+    signal.connect(shutdown);
+    waitset.attach(shutdown, kShutdown);
+    waitset.attach(heartbeat_ready, kHeartbeat);
+}
 
 config::SpanConfig load_span(const Args& args) {
     dds::select_configuration(args.value("--dds-config"));

@@ -44,14 +44,22 @@ private:
 // Runs a node's body and turns errors into a one-line message and an exit code.
 int run_node(const char* name, const std::function<int()>& body);
 
-// The span's topics on one participant (domain from the span, or --domain).
-struct Network {
-    Network(const config::SpanConfig& span, int domain);
+// What every node has: the span's topics on one participant (domain from the span, or --domain),
+// its heartbeat writer and reader, and a waitset woken by SIGINT/SIGTERM (attach id 0) and by
+// heartbeats (attach id 1).  Nodes attach their own data readers from id 2 on.
+struct NodeContext {
+    NodeContext(const config::SpanConfig& span, int domain, dds::ShutdownSignal& signal);
+    static constexpr std::intptr_t kShutdown = 0, kHeartbeat = 1;
     dds::Participant participant;
     dds::Topic<windloads_Motion> motion;
     dds::Topic<windloads_Gust> gust;
     dds::Topic<windloads_Load> load;
     dds::Topic<windloads_Heartbeat> heartbeat;
+    dds::Writer<windloads_Heartbeat> heartbeat_writer;
+    dds::Reader<windloads_Heartbeat> heartbeat_reader;
+    dds::GuardCondition shutdown;
+    dds::WaitSet waitset;
+    dds::ReadCondition heartbeat_ready;
 };
 
 // Common options of every node: --span, --dds-config, --domain.

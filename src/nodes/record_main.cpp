@@ -75,19 +75,13 @@ int run(int argc, char** argv) {
         r.file.precision(17);
     }
 
-    nodes::Network net(span, nodes::domain_of(args, span));
-    const auto load_qos = dds::load_qos();
-    const auto hb_qos = dds::heartbeat_qos();
-    const dds::Reader<windloads_Load> load_reader(net.participant, net.load, load_qos.get());
-    const dds::Writer<windloads_Heartbeat> hb_writer(net.participant, net.heartbeat, hb_qos.get());
-    const dds::Reader<windloads_Heartbeat> hb_reader(net.participant, net.heartbeat, hb_qos.get());
-    const dds::GuardCondition shutdown(net.participant);
-    signal.connect(shutdown);
-    const dds::WaitSet waitset(net.participant);
-    const dds::ReadCondition load_ready(load_reader), hb_ready(hb_reader);
-    waitset.attach(shutdown, 0);
-    waitset.attach(load_ready, 1);
-    waitset.attach(hb_ready, 2);
+    nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
+    const dds::Reader<windloads_Load> load_reader(node.participant, node.load);
+    const dds::ReadCondition load_ready(load_reader);
+    node.waitset.attach(load_ready, 2);
+    const auto& waitset = node.waitset;
+    const auto& hb_writer = node.heartbeat_writer;
+    const auto& hb_reader = node.heartbeat_reader;
 
     auto hb = nodes::heartbeat(windloads_NODE_RECORDER, -1, windloads_NODE_STARTING);
     long long finished_at_step = -2;

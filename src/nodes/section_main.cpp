@@ -68,30 +68,21 @@ int run(int argc, char** argv) {
     const aero::SectionModel model(config::section_parameters(span, *section));
     aero::SectionState state = model.initial_state();
 
-    nodes::Network net(span, nodes::domain_of(args, span));
-    const auto motion_qos = dds::motion_qos();
-    const auto gust_qos = dds::gust_qos();
-    const auto load_qos = dds::load_qos();
-    const auto hb_qos = dds::heartbeat_qos();
-    const dds::Reader<windloads_Motion> motion_reader(net.participant, net.motion, motion_qos.get());
-    const dds::Writer<windloads_Load> load_writer(net.participant, net.load, load_qos.get());
-    const dds::Writer<windloads_Heartbeat> hb_writer(net.participant, net.heartbeat, hb_qos.get());
-    const dds::Reader<windloads_Heartbeat> hb_reader(net.participant, net.heartbeat, hb_qos.get());
+    nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
+    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion);
+    const dds::Writer<windloads_Load> load_writer(node.participant, node.load);
+    const dds::ReadCondition motion_ready(motion_reader);
+    node.waitset.attach(motion_ready, 2);
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
-    if (span.gust_from_dds) gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(net.participant, net.gust, gust_qos.get());
-
-    const dds::GuardCondition shutdown(net.participant);
-    signal.connect(shutdown);
-    const dds::WaitSet waitset(net.participant);
-    const dds::ReadCondition motion_ready(motion_reader), hb_ready(hb_reader);
-    waitset.attach(shutdown, 0);
-    waitset.attach(motion_ready, 1);
-    waitset.attach(hb_ready, 2);
     std::unique_ptr<dds::ReadCondition> gust_ready;
-    if (gust_reader) {
+    if (span.gust_from_dds) {
+        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust);
         gust_ready = std::make_unique<dds::ReadCondition>(*gust_reader);
-        waitset.attach(*gust_ready, 3);
+        node.waitset.attach(*gust_ready, 3);
     }
+    const auto& waitset = node.waitset;
+    const auto& hb_writer = node.heartbeat_writer;
+    const auto& hb_reader = node.heartbeat_reader;
 
     auto hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
     GustBuffer gusts;

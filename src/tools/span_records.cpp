@@ -62,16 +62,10 @@ double replay_difference(const config::SpanConfig& span, const config::SectionCo
             throw std::runtime_error("section " + std::to_string(section.id) + ": recorded step " +
                                      std::to_string(valid[n].step) + " where step " + std::to_string(n) + " was due");
         }
-        // The motion node's time stamp and motion, as it computed them.
+        // The motion node's time stamp and motion, as it computes them; no gust.
         const double t = static_cast<double>(n) * span.time_step;
         const auto m = config::section_motion(span, section, t);
-        aero::SectionInput in;
-        in.time = t;
-        in.h = m.h;
-        in.hdot = m.hdot;
-        in.alpha = m.alpha;
-        in.alphadot = m.alphadot;
-        const auto l = model.step(state, in);
+        const auto l = model.step(state, aero::SectionInput{t, m.h, m.hdot, m.alpha, m.alphadot, 0.0, 0.0});
         const std::array<double, 12> expected{l.total.drag,        l.total.lift,        l.total.moment,
                                               l.quasi_static.drag, l.quasi_static.lift, l.quasi_static.moment,
                                               l.self_excited.drag, l.self_excited.lift, l.self_excited.moment,

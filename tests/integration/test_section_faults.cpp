@@ -32,13 +32,10 @@ TEST(SectionFaults, DuplicateOutOfOrderGapAndUnknownSectionAreHandledAndCounted)
     dds::Topic<windloads_Motion> motion_topic(participant, "windloads_motion");
     dds::Topic<windloads_Load> load_topic(participant, "windloads_load");
     dds::Topic<windloads_Heartbeat> hb_topic(participant, "windloads_heartbeat");
-    const auto mq = dds::motion_qos();
-    const auto lq = dds::load_qos();
-    const auto hq = dds::heartbeat_qos();
-    dds::Writer<windloads_Motion> motion(participant, motion_topic, mq.get());
-    dds::Reader<windloads_Load> loads(participant, load_topic, lq.get());
-    dds::Writer<windloads_Heartbeat> hb_writer(participant, hb_topic, hq.get());
-    dds::Reader<windloads_Heartbeat> hb_reader(participant, hb_topic, hq.get());
+    dds::Writer<windloads_Motion> motion(participant, motion_topic);
+    dds::Reader<windloads_Load> loads(participant, load_topic);
+    dds::Writer<windloads_Heartbeat> hb_writer(participant, hb_topic);
+    dds::Reader<windloads_Heartbeat> hb_reader(participant, hb_topic);
 
     std::vector<windloads_Heartbeat> beats;
     auto section_beat = [&](windloads_Heartbeat& last) {

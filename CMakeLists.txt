@@ -34,6 +34,10 @@ add_library(windloads_aero
   src/aero/thin_airfoil.cpp)
 target_include_directories(windloads_aero PUBLIC src)
 
+# Identification of indicial functions from flutter derivatives (pure; Eigen's LM).
+add_library(windloads_fit src/fit/indicial_fit.cpp)
+target_link_libraries(windloads_fit PUBLIC windloads_aero Eigen3::Eigen)
+
 # YAML -> validated parameter structs.
 add_library(windloads_motion src/motion/forced_motion.cpp)
 target_include_directories(windloads_motion PUBLIC src)

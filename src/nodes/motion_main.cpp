@@ -230,5 +230,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return nodes::run_node("windloads-motion", [&] { return run(argc, argv); });
+    return nodes::run_main("windloads-motion", [&] { return run(argc, argv); });
 }

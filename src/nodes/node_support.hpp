@@ -9,40 +9,21 @@
 #include <vector>
 
 #include "aero/section_model.hpp"
+#include "cli/args.hpp"
 #include "config/span.hpp"
 #include "dds/entity.hpp"
 #include "dds/topics.hpp"
 
 namespace windloads::nodes {
 
-// Exit codes of every node.
-constexpr int kExitOk = 0;
-constexpr int kExitFailure = 1;       // a DDS or I/O failure
-constexpr int kExitBadInput = 2;      // bad option or config: the message names file, line and key
-constexpr int kExitPeerTimeout = 3;   // a peer did not answer in time: the message names it
-constexpr int kExitIncomplete = 4;    // the recorder missed steps
-
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-// --name value options and --flag switches; --help prints the usage and exits 0.
-class Args {
-public:
-    Args(int argc, char** argv, const char* usage, const std::vector<std::string>& value_options,
-         const std::vector<std::string>& flags);
-    bool has(const std::string& option) const { return values_.count(option) != 0; }
-    std::string value(const std::string& option, const std::string& fallback = "") const;
-    std::string required(const std::string& option) const;
-    long integer(const std::string& option, long fallback) const;
-    double number(const std::string& option, double fallback) const;
-
-private:
-    std::map<std::string, std::string> values_;
-};
-
-// Runs a node's body and turns errors into a one-line message and an exit code.
-int run_node(const char* name, const std::function<int()>& body);
+using cli::Args;
+using cli::UsageError;
+using cli::kExitOk;
+using cli::kExitFailure;
+using cli::kExitBadInput;
+using cli::kExitPeerTimeout;
+using cli::kExitIncomplete;
+using cli::run_main;
 
 // What every node has: the span's topics on one participant (domain from the span, or --domain),
 // its heartbeat writer and reader, and a waitset woken by SIGINT/SIGTERM (attach id 0) and by

@@ -162,5 +162,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return nodes::run_node("windloads-record", [&] { return run(argc, argv); });
+    return nodes::run_main("windloads-record", [&] { return run(argc, argv); });
 }

@@ -189,5 +189,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    return nodes::run_node("windloads-section", [&] { return run(argc, argv); });
+    return nodes::run_main("windloads-section", [&] { return run(argc, argv); });
 }

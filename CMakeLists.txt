@@ -63,6 +63,12 @@ target_compile_definitions(windloads-validate PRIVATE
   WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   WINDLOADS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/tools/plot_validation.py")
 
+add_executable(windloads-fit src/tools/fit_main.cpp)
+target_link_libraries(windloads-fit PRIVATE windloads_fit windloads_cli)
+target_compile_definitions(windloads-fit PRIVATE
+  WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+  WINDLOADS_FIT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/tools/plot_fit.py")
+
 add_executable(windloads-bench src/tools/bench_main.cpp)
 target_link_libraries(windloads-bench PRIVATE windloads_config benchmark::benchmark)
 target_compile_definitions(windloads-bench PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

@@ -15,12 +15,13 @@ target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_con
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp)
+add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp
+  integration/test_fit_tool.cpp)
 target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds GTest::gtest_main)
 target_compile_definitions(windloads-integration-tests PRIVATE
   WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WINDLOADS_BIN_DIR="$<TARGET_FILE_DIR:windloads-section>")
 add_dependencies(windloads-integration-tests windloads-section windloads-motion windloads-record
-                 windloads-validate windloads-bench)
+                 windloads-validate windloads-bench windloads-fit)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)

@@ -121,8 +121,11 @@ FunctionFit summarise(const std::vector<double>& k, const std::vector<Complex>& 
     const double M = static_cast<double>(k.size());
     fit.rms = std::sqrt(fit.rss / M);
     const double N = 2.0 * M, p = 2.0 * terms;
-    // Schwarz's criterion on 2M real residuals; the floor keeps an exact fit from giving -infinity.
-    fit.bic = N * std::log(std::max(fit.rss, 1e-300) / N) + p * std::log(N);
+    // Schwarz's criterion on 2M real residuals.  Residuals at rounding level (1e-24 of the target's
+    // energy) count as one exact fit, so that among exact fits the fewest terms win.
+    double energy = 0.0;
+    for (const auto& t : target) energy += std::norm(t);
+    fit.bic = N * std::log(std::max(fit.rss, 1e-24 * energy + 1e-300) / N) + p * std::log(N);
     return fit;
 }
 

@@ -225,7 +225,7 @@ TEST(SpanNetwork, BadConfigExitsWithTwoNamingFileLineAndKey) {
 
 TEST(SpanNetwork, EveryExecutableHasHelp) {
     for (const char* exe : {"windloads-section", "windloads-motion", "windloads-record", "windloads-validate",
-                            "windloads-bench"}) {
+                            "windloads-bench", "windloads-fit"}) {
         Process p({kBin + "/" + exe, "--help"}, (fs::temp_directory_path() / (std::string(exe) + ".help")).string());
         EXPECT_TRUE(Process::exited_with(p.wait(30), 0)) << exe;
         EXPECT_NE(p.log().find("Usage"), std::string::npos) << exe;

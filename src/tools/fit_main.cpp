@@ -1,0 +1,212 @@
+// windloads-fit: indicial functions from measured flutter derivatives (see --help).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/args.hpp"
+#include "config/deck_loader.hpp"
+#include "config/flutter_csv.hpp"
+#include "fit/indicial_fit.hpp"
+
+using namespace windloads;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kUsage = R"(Usage: windloads-fit --derivatives FILE --width B --lift-slope CL --moment-slope CM [options]
+       windloads-fit --derivatives-of DECK [--k LIST] --out FILE
+
+Fits the four self-excited indicial functions Phi(s) = 1 - sum a_j exp(-b_j s) (a0 = 1, b_j >= 0)
+to measured flutter derivatives H1*..H4*, A1*..A4* by nonlinear least squares on the residual of
+the thesis' eq. 5.21 with the signs of MODEL.md (Levenberg-Marquardt from several starting
+points), and writes a deck YAML fragment ready for config/decks/ (add static_coefficients).
+
+Input CSV (example: config/flutter/akashi_equivalent.csv): a '# sign convention: Scanlan' line, a header
+K,H1,H2,H3,H4,A1,A2,A3,A4 (or k,... for k = omega B / 2U), one row per frequency.
+
+Options:
+  --derivatives FILE    measured flutter derivatives (CSV)
+  --width B             deck width [m]
+  --lift-slope CL       C_L' [1/rad], Scanlan's convention (lift positive down: negative for a
+                        deck whose upward lift grows with alpha)
+  --moment-slope CM     C_M' [1/rad]
+  --terms N|auto        exponential terms per function, 1..4, or auto: chosen per function by
+                        Schwarz's information criterion (default auto)
+  --name NAME           deck name in the fragment (default: the file's stem)
+  --out FILE            where to write the fragment (default: standard output)
+  --plots DIR           PNG plots: measured and fitted derivatives against K, like the thesis'
+                        Figure 23, and the fitted functions against s, like its Figure 22
+  --derivatives-of DECK write the equivalent flutter derivatives of a deck file (or name in
+                        config/decks) at --k (default 0.05..2, 16 log-spaced) to --out, and exit
+  --help                this text
+
+Prints, per derivative, the RMS residual of the fit. Exit status: 0, 1 failure, 2 bad input.
+)";
+
+const char* kNames[8] = {"H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"};
+
+std::vector<double> parse_list(const std::string& text) {
+    std::vector<double> v;
+    std::stringstream ss(text);
+    for (std::string item; std::getline(ss, item, ',');) {
+        char* end = nullptr;
+        const double x = std::strtod(item.c_str(), &end);
+        if (end == item.c_str() || *end != '\0' || !(x > 0.0)) throw cli::UsageError("--k: '" + item + "' is not a k > 0");
+        v.push_back(x);
+    }
+    return v;
+}
+
+double value_of(const aero::FlutterDerivatives& fd, int i) { return i < 4 ? fd.H[static_cast<std::size_t>(i)] : fd.A[static_cast<std::size_t>(i - 4)]; }
+
+std::string yaml_list(const aero::IndicialFunction& f, bool b) {
+    std::ostringstream out;
+    out.precision(10);
+    out << '[';
+    for (int j = 0; j < f.term_count(); ++j) out << (j ? ", " : "") << (b ? f.term(j).b : f.term(j).a);
+    out << ']';
+    return out.str();
+}
+
+int write_derivatives_of(const cli::Args& args) {
+    fs::path path = args.value("--derivatives-of");
+    if (path.extension() != ".yaml" && !fs::exists(path)) path = fs::path(WINDLOADS_CONFIG_DIR) / "decks" / (path.string() + ".yaml");
+    const auto deck = config::load_deck_file(path.string());
+    std::vector<double> ks;
+    if (args.has("--k")) {
+        ks = parse_list(args.value("--k"));
+    } else {
+        for (int i = 0; i < 16; ++i) ks.push_back(0.05 * std::pow(40.0, i / 15.0));
+    }
+    std::vector<aero::FlutterDerivatives> rows;
+    for (double k : ks) rows.push_back(aero::equivalent_flutter_derivatives(deck, k));
+    config::write_flutter_csv(args.required("--out"), rows, "equivalent flutter derivatives of " + deck.name + " (" + path.string() + ")");
+    return cli::kExitOk;
+}
+
+void write_plots(const fs::path& dir, const std::vector<aero::FlutterDerivatives>& measured, const fit::DeckFit& fitted,
+                 double lift_slope, double moment_slope, const std::string& name) {
+    fs::create_directories(dir);
+    std::ofstream d(dir / "fit_derivatives.csv");
+    d.precision(12);
+    d << "kind,K,H1,H2,H3,H4,A1,A2,A3,A4\n";
+    for (const auto& m : measured) {
+        d << "measured," << 2.0 * m.reduced_frequency;
+        for (int i = 0; i < 8; ++i) d << ',' << value_of(m, i);
+        d << '\n';
+    }
+    const double lo = measured.front().reduced_frequency, hi = measured.back().reduced_frequency;
+    for (int i = 0; i <= 200; ++i) {
+        const double k = lo * std::pow(hi / lo, i / 200.0);
+        const aero::SelfExcitedResponses t{fitted.lift_alpha.function.frequency_response(k),
+                                           fitted.lift_heave.function.frequency_response(k),
+                                           fitted.moment_alpha.function.frequency_response(k),
+                                           fitted.moment_heave.function.frequency_response(k)};
+        const auto fd = aero::flutter_derivatives(t, lift_slope, moment_slope, k);
+        d << "fitted," << 2.0 * k;
+        for (int j = 0; j < 8; ++j) d << ',' << value_of(fd, j);
+        d << '\n';
+    }
+    std::ofstream f(dir / "fit_functions.csv");
+    f << "s,lift_alpha,lift_heave,moment_alpha,moment_heave\n";
+    for (int i = 0; i <= 400; ++i) {
+        const double s = 0.1 * i;
+        f << s << ',' << fitted.lift_alpha.function.value(s) << ',' << fitted.lift_heave.function.value(s) << ','
+          << fitted.moment_alpha.function.value(s) << ',' << fitted.moment_heave.function.value(s) << '\n';
+    }
+    d.close();
+    f.close();
+    std::fflush(nullptr);
+    const std::string command = std::string("/usr/bin/python3 '") + WINDLOADS_FIT_PLOT_SCRIPT + "' '" + dir.string() + "' '" + name + "'";
+    if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
+}
+
+int run(int argc, char** argv) {
+    const cli::Args args(argc, argv, kUsage,
+                         {"--derivatives", "--width", "--lift-slope", "--moment-slope", "--terms", "--name", "--out",
+                          "--plots", "--derivatives-of", "--k"},
+                         {});
+    if (args.has("--derivatives-of")) return write_derivatives_of(args);
+    const std::string file = args.required("--derivatives");
+    const double width = args.number("--width", 0.0);
+    const double lift_slope = args.number("--lift-slope", 0.0);
+    const double moment_slope = args.number("--moment-slope", 0.0);
+    if (!(width > 0.0)) throw cli::UsageError("--width: the deck width B > 0 [m] is needed");
+    if (lift_slope == 0.0 || moment_slope == 0.0) throw cli::UsageError("--lift-slope and --moment-slope are needed (non-zero)");
+    int terms = 0;
+    const std::string terms_text = args.value("--terms", "auto");
+    if (terms_text != "auto") {
+        terms = static_cast<int>(args.integer("--terms", 0));
+        if (terms < 1 || terms > 4) throw cli::UsageError("--terms: expected 1..4 or auto");
+    }
+    const auto measured = config::load_flutter_csv(file);
+    fit::DeckFit fitted;
+    try {
+        fitted = fit::fit_deck(measured, lift_slope, moment_slope, terms);
+    } catch (const std::invalid_argument& e) {
+        throw config::ConfigError(file + ": " + e.what());
+    }
+    const std::string name = args.value("--name", fs::path(file).stem().string());
+
+    std::ostringstream yaml;
+    yaml.precision(10);
+    yaml << "# Fitted by windloads-fit from " << file << " (" << measured.size() << " frequencies, K = "
+         << 2.0 * measured.front().reduced_frequency << " .. " << 2.0 * measured.back().reduced_frequency
+         << ", terms: " << terms_text << ").\n"
+         << "# RMS |T - target|: lift_alpha " << fitted.lift_alpha.rms << ", lift_heave " << fitted.lift_heave.rms
+         << ", moment_alpha " << fitted.moment_alpha.rms << ", moment_heave " << fitted.moment_heave.rms << "\n"
+         << "# Add static_coefficients (README.md, Configs) to make this a deck file.\n"
+         << "name: " << name << "\n"
+         << "source: fitted by windloads-fit from " << fs::path(file).filename().string() << "\n"
+         << "width: " << width << "\nlift_slope: " << lift_slope << "\nmoment_slope: " << moment_slope << "\n"
+         << "indicial_functions:\n";
+    const std::pair<const char*, const fit::FunctionFit*> functions[] = {{"lift_alpha", &fitted.lift_alpha},
+                                                                         {"lift_heave", &fitted.lift_heave},
+                                                                         {"moment_alpha", &fitted.moment_alpha},
+                                                                         {"moment_heave", &fitted.moment_heave}};
+    for (const auto& [key, f] : functions) {
+        yaml << "  " << key << ": {a: " << yaml_list(f->function, false) << ", b: " << yaml_list(f->function, true) << "}\n";
+    }
+    const std::string out = args.value("--out", "-");
+    if (out == "-") {
+        std::cout << yaml.str();
+    } else {
+        std::ofstream o(out);
+        if (!o) throw std::runtime_error("cannot write " + out);
+        o << yaml.str();
+    }
+
+    // Residuals per derivative: fitted minus measured at the measured frequencies.
+    std::FILE* report = out == "-" ? stderr : stdout;
+    std::fprintf(report, "%-4s %14s %14s %10s\n", "", "RMS residual", "RMS measured", "relative");
+    for (int i = 0; i < 8; ++i) {
+        double res = 0.0, mag = 0.0;
+        for (const auto& m : measured) {
+            const double k = m.reduced_frequency;
+            const aero::SelfExcitedResponses t{fitted.lift_alpha.function.frequency_response(k),
+                                               fitted.lift_heave.function.frequency_response(k),
+                                               fitted.moment_alpha.function.frequency_response(k),
+                                               fitted.moment_heave.function.frequency_response(k)};
+            const double e = value_of(aero::flutter_derivatives(t, lift_slope, moment_slope, k), i) - value_of(m, i);
+            res += e * e;
+            mag += value_of(m, i) * value_of(m, i);
+        }
+        const double n = static_cast<double>(measured.size());
+        std::fprintf(report, "%-4s %14.6g %14.6g %10.3g\n", kNames[i], std::sqrt(res / n), std::sqrt(mag / n),
+                     mag > 0 ? std::sqrt(res / mag) : 0.0);
+    }
+    for (const auto& [key, f] : functions) {
+        std::fprintf(report, "%-13s %d terms, RMS |T - target| %.3g, max %.3g\n", key, f->terms, f->rms, f->max_abs);
+    }
+    if (args.has("--plots")) write_plots(args.value("--plots"), measured, fitted, lift_slope, moment_slope, name);
+    return cli::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return cli::run_main("windloads-fit", [&] { return run(argc, argv); });
+}

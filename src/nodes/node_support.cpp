@@ -44,6 +44,22 @@ windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads
     return hb;
 }
 
+void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
+    beats_.clear();
+    reader.take(beats_);
+    for (const auto& b : beats_) {
+        if (b.node_kind == windloads_NODE_MOTION && b.state == windloads_NODE_FINISHED && !finished()) {
+            last_step_ = b.last_step;
+            finished_at_ = now_seconds();
+        }
+    }
+}
+
+bool MotionSourceWatch::done(bool handled_up_to_last_step) const {
+    constexpr double kGrace = 5.0;  // [s]
+    return finished() && (handled_up_to_last_step || now_seconds() - finished_at_ > kGrace);
+}
+
 aero::SectionInput section_input(const windloads_Motion& m, double u, double w) {
     aero::SectionInput in;
     in.time = m.time;

@@ -49,6 +49,22 @@ int domain_of(const Args& args, const config::SpanConfig& span);
 
 windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads_NodeState state);
 
+// Reads the heartbeats for the motion source's "finished" and its last step.  A node that serves
+// the motion source (section, recorder) is done once it has handled every step up to that one,
+// or a grace time after the source finished (steps that never come).
+class MotionSourceWatch {
+public:
+    void take(const dds::Reader<windloads_Heartbeat>& reader);
+    bool finished() const { return last_step_ >= -1; }
+    long long last_step() const { return last_step_; }
+    bool done(bool handled_up_to_last_step) const;
+
+private:
+    std::vector<windloads_Heartbeat> beats_;
+    long long last_step_ = -2;  // -2: not finished; -1: finished before any step
+    double finished_at_ = 0.0;
+};
+
 // Model <-> wire.
 aero::SectionInput section_input(const windloads_Motion& m, double u, double w);
 windloads_Load load_sample(const windloads_Motion& m, const aero::SectionLoads& loads, double influence_length,

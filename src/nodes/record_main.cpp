@@ -84,14 +84,13 @@ int run(int argc, char** argv) {
     const auto& hb_reader = node.heartbeat_reader;
 
     auto hb = nodes::heartbeat(windloads_NODE_RECORDER, -1, windloads_NODE_STARTING);
-    long long finished_at_step = -2;
-    double finished_since = 0.0, next_heartbeat = 0.0;
+    nodes::MotionSourceWatch source;
+    double next_heartbeat = 0.0;
     std::vector<windloads_Load> loads;
-    std::vector<windloads_Heartbeat> beats;
 
     auto complete = [&] {
         for (const auto& [id, r] : records) {
-            if (r.next_step <= finished_at_step) return false;
+            if (r.next_step <= source.last_step()) return false;
         }
         return true;
     };
@@ -132,29 +131,22 @@ int run(int argc, char** argv) {
             }
             hb.last_step = std::max<long long>(hb.last_step, l.step);
         }
-        beats.clear();
-        hb_reader.take(beats);
-        for (const auto& b : beats) {
-            if (b.node_kind == windloads_NODE_MOTION && b.state == windloads_NODE_FINISHED && finished_at_step < -1) {
-                finished_at_step = b.last_step;
-                finished_since = nodes::now_seconds();
-            }
-        }
-        if (finished_at_step >= -1 && (complete() || nodes::now_seconds() - finished_since > 5.0)) break;
+        source.take(hb_reader);
+        if (source.done(complete())) break;
     }
     hb.state = windloads_NODE_FINISHED;
     hb_writer.write(hb);
 
-    bool ok = finished_at_step >= -1;
+    bool ok = source.finished();
     std::printf("windloads-record: %s\n", out.c_str());
     std::printf("  %8s %10s %10s %8s %8s %10s\n", "section", "rows", "steps", "missing", "dupl.", "invalid");
     for (auto& [id, r] : records) {
-        if (finished_at_step >= -1) r.missing += std::max<long long>(0, finished_at_step + 1 - r.next_step);
+        if (source.finished()) r.missing += std::max<long long>(0, source.last_step() + 1 - r.next_step);
         r.file.close();
         ok = ok && r.missing == 0 && r.duplicate == 0;
         std::printf("  %8d %10lld %10lld %8lld %8lld %10lld\n", id, r.rows, r.valid, r.missing, r.duplicate, r.invalid);
     }
-    if (finished_at_step < -1) std::printf("  stopped before the motion source finished\n");
+    if (!source.finished()) std::printf("  stopped before the motion source finished\n");
     std::printf("record %s\n", ok ? "complete" : "INCOMPLETE");
     return ok ? nodes::kExitOk : nodes::kExitIncomplete;
 }

@@ -99,11 +99,9 @@ int run(int argc, char** argv) {
     };
 
     long long last_step = -1;
-    long long finished_at_step = -2;  // the motion source's last step once it reports finished
-    double finished_since = 0.0;
+    nodes::MotionSourceWatch source;
     double next_heartbeat = 0.0;
     std::vector<windloads_Motion> motions;
-    std::vector<windloads_Heartbeat> beats;
 
     auto handle = [&](const windloads_Motion& m) {
         ++hb.samples_received;
@@ -162,16 +160,8 @@ int run(int argc, char** argv) {
             if (m.section_id == section->id) handle(m);
             else if (!span.section(m.section_id)) ++hb.unknown_section;
         }
-        beats.clear();
-        hb_reader.take(beats);
-        for (const auto& b : beats) {
-            if (b.node_kind == windloads_NODE_MOTION && b.state == windloads_NODE_FINISHED && finished_at_step < -1) {
-                finished_at_step = b.last_step;
-                finished_since = nodes::now_seconds();
-            }
-        }
-        // Done once every step the source sent is handled, or 5 s after it finished.
-        if (finished_at_step >= -1 && (last_step >= finished_at_step || nodes::now_seconds() - finished_since > 5.0)) break;
+        source.take(hb_reader);
+        if (source.done(last_step >= source.last_step())) break;
     }
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = last_step;

@@ -34,6 +34,11 @@ add_library(windloads_aero
   src/aero/thin_airfoil.cpp)
 target_include_directories(windloads_aero PUBLIC src)
 
+# Turbulence: spectra, coherence, streamed spectral-representation synthesis (pure).
+add_library(windloads_wind src/wind/spectra.cpp src/wind/turbulence_field.cpp)
+target_include_directories(windloads_wind PUBLIC src)
+target_link_libraries(windloads_wind PUBLIC Eigen3::Eigen)
+
 # Identification of indicial functions from flutter derivatives (pure; Eigen's LM).
 add_library(windloads_fit src/fit/indicial_fit.cpp)
 target_link_libraries(windloads_fit PUBLIC windloads_aero Eigen3::Eigen)

@@ -51,8 +51,9 @@ add_library(windloads_config
   src/config/yaml_reader.cpp
   src/config/deck_loader.cpp
   src/config/span.cpp
-  src/config/flutter_csv.cpp)
-target_link_libraries(windloads_config PUBLIC windloads_aero windloads_motion yaml-cpp)
+  src/config/flutter_csv.cpp
+  src/config/wind.cpp)
+target_link_libraries(windloads_config PUBLIC windloads_aero windloads_motion windloads_wind yaml-cpp)
 
 # Command-line handling of every executable.
 add_library(windloads_cli src/cli/args.cpp)
@@ -91,7 +92,7 @@ target_compile_definitions(windloads_dds PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT
 # Process wiring: one small main() per node over a shared support file.
 add_library(windloads_nodes src/nodes/node_support.cpp)
 target_link_libraries(windloads_nodes PUBLIC windloads_dds windloads_cli)
-foreach(node section motion record)
+foreach(node section motion record gust)
   add_executable(windloads-${node} src/nodes/${node}_main.cpp)
   target_link_libraries(windloads-${node} PRIVATE windloads_nodes)
 endforeach()

@@ -58,7 +58,8 @@ trap cleanup EXIT
 trap 'echo "span.sh: interrupted, stopping every node" >&2; cleanup; exit 130' INT TERM
 
 sections=$("$bin/windloads-motion" --span "$span" --list-sections)
-echo "span.sh: $(wc -w <<<"$sections") sections of $span, output in $out"
+gust_source=$("$bin/windloads-motion" --span "$span" --gust-source)
+echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
 "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
 record_pid=$!
 pids+=("$record_pid")
@@ -66,6 +67,10 @@ for id in $sections; do
   "$bin/windloads-section" --span "$span" --section "$id" "${domain[@]}" >"$out/logs/section_$id.log" 2>&1 &
   pids+=($!)
 done
+if [[ "$gust_source" == dds ]]; then
+  "$bin/windloads-gust" --span "$span" --quiet "${domain[@]}" >"$out/logs/gust.log" 2>&1 &
+  pids+=($!)
+fi
 "$bin/windloads-motion" --span "$span" --wait-recorder "${domain[@]}" "${motion_args[@]}" \
   > >(tee "$out/logs/motion.log") 2>&1 &
 motion_pid=$!

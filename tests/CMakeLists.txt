@@ -25,5 +25,5 @@ target_compile_definitions(windloads-integration-tests PRIVATE
   WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WINDLOADS_BIN_DIR="$<TARGET_FILE_DIR:windloads-section>")
 add_dependencies(windloads-integration-tests windloads-section windloads-motion windloads-record
-                 windloads-validate windloads-bench windloads-fit)
+                 windloads-validate windloads-bench windloads-fit windloads-gust)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)

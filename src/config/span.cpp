@@ -140,6 +140,17 @@ SpanConfig load_span_file(const std::string& path) {
         MapReader g = r.map("gust");
         span.gust_from_dds = choice(g, "source", {"none", "dds"}, "none") == "dds";
         if (g.has("timeout_s")) span.gust_timeout = positive(g, "timeout_s");
+        if (g.has("wind")) {
+            const YAML::Node wind = g.required("wind");
+            if (!wind.IsScalar()) g.fail(wind, "wind", "expected a wind config file");
+            fs::path p = wind.Scalar();
+            if (p.extension() != ".yaml" && p.filename() == p) p = fs::path(path).parent_path() / ".." / "wind" / (wind.Scalar() + ".yaml");
+            else if (p.is_relative()) p = fs::path(path).parent_path() / p;
+            span.wind_file = p.lexically_normal().string();
+            if (!fs::exists(span.wind_file)) g.fail(wind, "wind", span.wind_file + ": no such file");
+        } else if (span.gust_from_dds) {
+            g.fail(YAML::Node(), "", "source dds needs 'wind': the wind config of the gust node");
+        }
         g.finish();
     }
     if (r.has("model")) {

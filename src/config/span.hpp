@@ -64,6 +64,7 @@ struct SpanConfig {
     double time_step = 0.01;  // [s]
     long steps = 0;
     bool gust_from_dds = false;
+    std::string wind_file;      // gust.wind: the wind config the gust node synthesises
     double gust_timeout = 1.0;  // [s] a section waits this long for gust samples covering a motion
     aero::GustAdmittance gust_admittance = aero::GustAdmittance::wagner_type;
     bool along_wind_gust_terms = true;

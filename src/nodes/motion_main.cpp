@@ -41,6 +41,7 @@ Options:
   --dds-config FILE      Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
   --quiet                no progress lines
   --list-sections        print the span's section ids, one per line, and exit
+  --gust-source          print the span's gust source (none or dds) and exit
   --help                 this text
 
 Prints a summary at the end; its last line is machine-readable:
@@ -52,8 +53,12 @@ int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
     const nodes::Args args(argc, argv, kUsage,
                            {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--domain", "--dds-config"},
-                           {"--wait-recorder", "--quiet", "--list-sections"});
+                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source"});
     const auto span = nodes::load_span(args);
+    if (args.has("--gust-source")) {
+        std::printf("%s\n", span.gust_from_dds ? "dds" : "none");
+        return nodes::kExitOk;
+    }
     if (args.has("--list-sections")) {
         for (const auto& s : span.sections) std::printf("%d\n", s.id);
         return nodes::kExitOk;
@@ -88,6 +93,7 @@ int run(int argc, char** argv) {
     // Discovery: every section (and the recorder) alive and matched.
     std::set<int> alive;
     bool recorder_alive = !args.has("--wait-recorder");
+    bool gust_alive = !span.gust_from_dds;
     std::vector<windloads_Heartbeat> beats;
     auto read_beats = [&] {
         beats.clear();
@@ -95,6 +101,7 @@ int run(int argc, char** argv) {
         for (const auto& b : beats) {
             if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING) alive.insert(b.section_id);
             if (b.node_kind == windloads_NODE_RECORDER && b.state == windloads_NODE_RUNNING) recorder_alive = true;
+            if (b.node_kind == windloads_NODE_GUST && b.state == windloads_NODE_RUNNING) gust_alive = true;
         }
     };
     auto missing_sections = [&](const std::set<int>& have) {
@@ -107,15 +114,17 @@ int run(int argc, char** argv) {
     const double discovery_timeout = std::max(span.motion.timeout, 5.0);
     const bool discovered = nodes::wait_until(waitset, signal, discovery_timeout, [&] {
         read_beats();
-        return alive.size() >= n_sections && recorder_alive && motion_writer.matched_readers() >= n_sections &&
+        return alive.size() >= n_sections && recorder_alive && gust_alive && motion_writer.matched_readers() >= n_sections &&
                load_reader.matched_writers() >= n_sections;
     });
     if (signal.requested()) return nodes::kExitOk;
     if (!discovered) {
         const std::string silent = missing_sections(alive);
-        std::fprintf(stderr, "windloads-motion: no answer after %.0f s from %s%s\n", discovery_timeout,
-                     silent.empty() ? "" : ("section(s) " + silent).c_str(),
-                     recorder_alive ? "" : (silent.empty() ? "the recorder" : " and the recorder"));
+        std::string who = silent.empty() ? "" : "section(s) " + silent;
+        for (const auto& [ok, name] : {std::pair<bool, const char*>{recorder_alive, "the recorder"}, {gust_alive, "the gust generator"}}) {
+            if (!ok) who += (who.empty() ? "" : " and ") + std::string(name);
+        }
+        std::fprintf(stderr, "windloads-motion: no answer after %.0f s from %s\n", discovery_timeout, who.c_str());
         return nodes::kExitPeerTimeout;
     }
 

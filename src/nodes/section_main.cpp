@@ -1,9 +1,9 @@
 // windloads-section: the wind loads of one deck section, served over DDS (see --help).
 #include <cmath>
 #include <cstdio>
-#include <deque>
 
 #include "nodes/node_support.hpp"
+#include "wind/gust_buffer.hpp"
 
 using namespace windloads;
 
@@ -31,31 +31,6 @@ Options:
 
 Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config.
 )";
-
-struct GustSample {
-    double time, u, w;
-};
-
-// Time-stamped gust samples, oldest first; the gust at a motion's time by linear interpolation.
-class GustBuffer {
-public:
-    void add(const GustSample& g) {
-        if (!samples_.empty() && g.time <= samples_.back().time) return;  // out of order: keep it monotonic
-        samples_.push_back(g);
-    }
-    bool covers(double t) const { return !samples_.empty() && samples_.front().time <= t && samples_.back().time >= t; }
-    GustSample at(double t) {
-        while (samples_.size() > 2 && samples_[1].time <= t) samples_.pop_front();  // older ones are no longer needed
-        const auto& a = samples_[0];
-        if (samples_.size() == 1 || t <= a.time) return a;
-        const auto& b = samples_[1];
-        const double f = (t - a.time) / (b.time - a.time);
-        return {t, a.u + f * (b.u - a.u), a.w + f * (b.w - a.w)};
-    }
-
-private:
-    std::deque<GustSample> samples_;
-};
 
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;  // before any thread starts
@@ -85,7 +60,7 @@ int run(int argc, char** argv) {
     const auto& hb_reader = node.heartbeat_reader;
 
     auto hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
-    GustBuffer gusts;
+    wind::GustBuffer gusts;
     std::vector<windloads_Gust> gust_batch;
     auto drain_gusts = [&] {
         if (!gust_reader) return;

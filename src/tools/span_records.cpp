@@ -53,7 +53,7 @@ std::vector<RecordedLoad> valid_loads(const std::vector<RecordedLoad>& rows) {
 }
 
 double replay_difference(const config::SpanConfig& span, const config::SectionConfig& section,
-                         const std::vector<RecordedLoad>& valid) {
+                         const std::vector<RecordedLoad>& valid, const GustAt& gust) {
     const aero::SectionModel model(config::section_parameters(span, section));
     auto state = model.initial_state();
     double worst = 0.0;
@@ -62,10 +62,12 @@ double replay_difference(const config::SpanConfig& span, const config::SectionCo
             throw std::runtime_error("section " + std::to_string(section.id) + ": recorded step " +
                                      std::to_string(valid[n].step) + " where step " + std::to_string(n) + " was due");
         }
-        // The motion node's time stamp and motion, as it computes them; no gust.
+        // The motion node's time stamp and motion, as it computes them.
         const double t = static_cast<double>(n) * span.time_step;
         const auto m = config::section_motion(span, section, t);
-        const auto l = model.step(state, aero::SectionInput{t, m.h, m.hdot, m.alpha, m.alphadot, 0.0, 0.0});
+        double u = 0.0, w = 0.0;
+        if (gust) gust(t, u, w);
+        const auto l = model.step(state, aero::SectionInput{t, m.h, m.hdot, m.alpha, m.alphadot, u, w});
         const std::array<double, 12> expected{l.total.drag,        l.total.lift,        l.total.moment,
                                               l.quasi_static.drag, l.quasi_static.lift, l.quasi_static.moment,
                                               l.self_excited.drag, l.self_excited.lift, l.self_excited.moment,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,13 @@ std::vector<RecordedLoad> read_load_csv(const std::string& path);
 // The valid rows only, in file order.
 std::vector<RecordedLoad> valid_loads(const std::vector<RecordedLoad>& rows);
 
-// Runs the span's forced motion for the section through the in-process model and returns the
-// largest relative difference, over all twelve load values, from the valid records (which must
-// be steps 0, 1, 2, ... in order; throws std::runtime_error otherwise).
+// The gust (u, w) a section used at time t; none: zero gust.
+using GustAt = std::function<void(double t, double& u, double& w)>;
+
+// Runs the span's forced motion (and the given gust) for the section through the in-process
+// model and returns the largest relative difference, over all twelve load values, from the
+// valid records (which must be steps 0, 1, 2, ... in order; throws std::runtime_error otherwise).
 double replay_difference(const config::SpanConfig& span, const config::SectionConfig& section,
-                         const std::vector<RecordedLoad>& valid);
+                         const std::vector<RecordedLoad>& valid, const GustAt& gust = nullptr);
 
 }  // namespace windloads::tools

@@ -9,7 +9,9 @@
 #include <memory>
 
 #include "config/span.hpp"
+#include "config/wind.hpp"
 #include "tools/span_records.hpp"
+#include "wind/gust_buffer.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -225,7 +227,7 @@ TEST(SpanNetwork, BadConfigExitsWithTwoNamingFileLineAndKey) {
 
 TEST(SpanNetwork, EveryExecutableHasHelp) {
     for (const char* exe : {"windloads-section", "windloads-motion", "windloads-record", "windloads-validate",
-                            "windloads-bench", "windloads-fit"}) {
+                            "windloads-bench", "windloads-fit", "windloads-gust"}) {
         Process p({kBin + "/" + exe, "--help"}, (fs::temp_directory_path() / (std::string(exe) + ".help")).string());
         EXPECT_TRUE(Process::exited_with(p.wait(30), 0)) << exe;
         EXPECT_NE(p.log().find("Usage"), std::string::npos) << exe;
@@ -257,4 +259,73 @@ TEST(SpanNetwork, FixedRateCsvPlaybackIsRecordedCompletely) {
     ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
     for (auto& s : span.sections) EXPECT_TRUE(Process::exited_with(s->wait(60), 0)) << s->log();
     expect_matches_offline_model(f, 400);
+}
+
+TEST(SpanNetwork, GustNodeDrivesBuffetingEqualToTheInProcessModel) {
+    SpanFixture f("gust", 30, 1500, 3);
+    {
+        std::ofstream wind(f.dir / "wind.yaml");
+        wind << "name: test wind\nspectrum: von_karman\ntime_step: 0.01\nseed: 99\nlead_time: 1.0\n"
+             << "u: {intensity: 0.12, length_scale: 80, coherence_decay: 10}\n"
+             << "w: {intensity: 0.06, length_scale: 7, coherence_decay: 6.5}\n";
+        std::ofstream(f.span_file, std::ios::app) << "gust: {source: dds, wind: wind.yaml, timeout_s: 10}\n";
+    }
+    auto span = start_span(f, 3);
+    Process gust(f.node("windloads-gust", {"--quiet"}), f.log("gust"));
+    ASSERT_TRUE(Process::exited_with(span.motion->wait(240), 0)) << span.motion->log();
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    EXPECT_TRUE(Process::exited_with(gust.wait(60), 0)) << gust.log();
+    const auto cfg = config::load_span_file(f.span_file.string());
+    const auto wind = config::load_wind_file(cfg.wind_file);
+    for (const auto& s : cfg.sections) {
+        const auto rows = read_section(f.dir / "rec", s.id);
+        double buffeting = 0.0;
+        for (const auto& r : rows) {
+            EXPECT_EQ(r.status & 512u, 0u) << "gust unavailable at step " << r.step;
+            buffeting = std::max(buffeting, std::abs(r.loads[10]));  // lift, buffeting part
+        }
+        // Quasi-steady scale of the buffeting lift: q B |C_L'| sigma_w / U; its peak over 15 s is larger.
+        const double scale = 0.5 * cfg.air_density * s.mean_wind_speed * s.mean_wind_speed * s.deck.width *
+                             std::abs(s.deck.lift_slope) * 0.06;
+        EXPECT_GT(buffeting, scale) << "section " << s.id << ": no buffeting lift";
+        // The same gust series, paired with the motion the way the section pairs it.
+        wind::TurbulenceField field(wind.field, config::field_points(cfg));
+        wind::GustBuffer buffer;
+        std::int64_t next = 0;
+        std::vector<wind::GustValue> g;
+        const std::size_t index = static_cast<std::size_t>(&s - cfg.sections.data());
+        const auto gust_at = [&](double t, double& u, double& w) {
+            while (static_cast<double>(next) * wind.field.time_step <= t + wind.field.time_step) {
+                field.sample(next, g);
+                buffer.add({static_cast<double>(next) * wind.field.time_step, g[index].u, g[index].w});
+                ++next;
+            }
+            const auto v = buffer.at(t);
+            u = v.u;
+            w = v.w;
+        };
+        EXPECT_LE(tools::replay_difference(cfg, s, tools::valid_loads(rows), gust_at), 1e-12) << "section " << s.id;
+    }
+}
+
+TEST(SpanNetwork, GustCsvIsReproducibleAndResumes) {
+    SpanFixture f("gustcsv", 32, 10, 2);
+    std::ofstream(f.dir / "wind.yaml") << "name: w\nspectrum: kaimal\ntime_step: 0.05\nseed: 5\nduration: 60\n"
+                                       << "u: {sigma: 3.0, length_scale: 150, coherence_decay: 10}\n"
+                                       << "w: {sigma: 1.5, length_scale: 12, coherence_decay: 6.5}\n";
+    const std::string wind = (f.dir / "wind.yaml").string();
+    ASSERT_TRUE(Process::exited_with(Process(f.node("windloads-gust", {"--wind", wind, "--csv", (f.dir / "a").string(), "--quiet"}), f.log("a")).wait(120), 0));
+    ASSERT_TRUE(Process::exited_with(Process(f.node("windloads-gust", {"--wind", wind, "--csv", (f.dir / "b").string(), "--quiet"}), f.log("b")).wait(120), 0));
+    ASSERT_TRUE(Process::exited_with(
+        Process(f.node("windloads-gust", {"--wind", wind, "--csv", (f.dir / "c").string(), "--start-time", "30", "--duration", "30", "--quiet"}),
+                f.log("c"))
+            .wait(120),
+        0));
+    const auto a = test_support::read_text((f.dir / "a" / "gust_section_2.csv").string());
+    EXPECT_EQ(a, test_support::read_text((f.dir / "b" / "gust_section_2.csv").string()));  // same bits
+    const auto c = test_support::read_text((f.dir / "c" / "gust_section_2.csv").string());
+    const auto body = c.substr(c.find("\n", c.find("time,u,w")) + 1);
+    EXPECT_NE(a.find(body), std::string::npos) << "the resumed field is not the tail of the full one";
+    EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 3 + 1200);
+    EXPECT_TRUE(fs::exists(f.dir / "a" / "targets_psd.csv"));
 }

@@ -1,0 +1,162 @@
+// windloads-gust: spanwise-correlated turbulence streamed to every section (see --help).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "config/wind.hpp"
+#include "nodes/node_support.hpp"
+
+using namespace windloads;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* kUsage = R"(Usage: windloads-gust --span FILE [--wind FILE] [options]
+
+Synthesises the turbulence u, w at every section of a span (spectra, intensities, length scales,
+coherence and seed from a wind config, config/wind/*.yaml; positions and mean speeds from the
+span) and publishes time-stamped Gust samples for every section on the Gust topic, running
+ahead of the motion source by the wind config's lead_time (never more than the topic's history,
+never behind): it follows the latest Motion time it sees, or the wall clock with --real-time.
+The field is a pure function of (configs, seed, step): a restarted node resumes it exactly
+(--start-time). Ends when the motion source finishes, at --duration, or on SIGINT/SIGTERM.
+
+Options:
+  --span FILE          span configuration (its gust.wind names the wind config)
+  --wind FILE          wind config (default: the span's gust.wind)
+  --csv DIR            no DDS: write the field to DIR/gust_section_<id>.csv (time,u,w) for
+                       --duration (default: the wind config's), with the targets
+                       (targets_psd.csv, targets_coherence.csv, targets_sigma.csv), and exit
+  --duration S         seconds of field to produce
+  --start-time T       first sample at time T (resume after a restart)
+  --real-time          pace by the wall clock instead of by the motion source
+  --domain N           DDS domain id (default: the span's dds.domain_id)
+  --dds-config FILE    Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --quiet              no progress lines
+  --help               this text
+
+Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config.
+)";
+
+void write_csv(const config::SpanConfig& span, const config::WindConfig& wind, wind::TurbulenceField& field,
+               const fs::path& dir, std::int64_t first, std::int64_t count, bool quiet) {
+    fs::create_directories(dir);
+    std::vector<std::ofstream> files;
+    for (const auto& s : span.sections) {
+        files.emplace_back(dir / ("gust_section_" + std::to_string(s.id) + ".csv"));
+        files.back() << "# windloads gust field, " << wind.name << ", seed " << wind.field.seed
+                     << "\n# u along-wind (downwind positive), w vertical (positive UP), m/s\ntime,u,w\n";
+        files.back().precision(17);
+    }
+    std::vector<wind::GustValue> g;
+    const double dt = field.time_step();
+    for (std::int64_t n = first; n < first + count; ++n) {
+        field.sample(n, g);
+        for (std::size_t i = 0; i < g.size(); ++i) files[i] << static_cast<double>(n) * dt << ',' << g[i].u << ',' << g[i].w << '\n';
+        if (!quiet && (n - first) % 100000 == 0) std::fprintf(stderr, "windloads-gust: %lld/%lld samples\n", static_cast<long long>(n - first), static_cast<long long>(count));
+    }
+    std::ofstream psd(dir / "targets_psd.csv"), coh(dir / "targets_coherence.csv"), sig(dir / "targets_sigma.csv");
+    psd << "section,f,psd_u,psd_w\n";
+    coh << "section_a,section_b,distance,f,coherence_u,coherence_w\n";
+    sig << "section,sigma_u,sigma_w,resolved_sigma_u,resolved_sigma_w\n";
+    for (std::size_t i = 0; i < span.sections.size(); ++i) {
+        sig << span.sections[i].id << ',' << field.sigma(wind::Component::u, i) << ',' << field.sigma(wind::Component::w, i) << ','
+            << field.resolved_sigma(wind::Component::u, i) << ',' << field.resolved_sigma(wind::Component::w, i) << '\n';
+        for (int k = 0; k <= 300; ++k) {
+            const double f = 1e-3 * std::pow(0.5 / dt / 1e-3, k / 300.0);
+            psd << span.sections[i].id << ',' << f << ',' << field.target_psd(wind::Component::u, i, f) << ','
+                << field.target_psd(wind::Component::w, i, f) << '\n';
+            if (i > 0) {
+                coh << span.sections[0].id << ',' << span.sections[i].id << ',' << std::abs(span.sections[i].y - span.sections[0].y)
+                    << ',' << f << ',' << field.target_coherence(wind::Component::u, 0, i, f) << ','
+                    << field.target_coherence(wind::Component::w, 0, i, f) << '\n';
+            }
+        }
+    }
+}
+
+int run(int argc, char** argv) {
+    dds::ShutdownSignal signal;
+    const nodes::Args args(argc, argv, kUsage,
+                           {"--span", "--wind", "--csv", "--duration", "--start-time", "--domain", "--dds-config"},
+                           {"--real-time", "--quiet"});
+    const auto span = nodes::load_span(args);
+    const std::string wind_file = args.value("--wind", span.wind_file);
+    if (wind_file.empty()) throw nodes::UsageError("no wind config: give --wind or the span's gust.wind");
+    const auto wind = config::load_wind_file(wind_file);
+    wind::TurbulenceField field(wind.field, config::field_points(span));
+    const double dt = wind.field.time_step;
+    const double duration = args.number("--duration", wind.duration);
+    const double start_time = args.number("--start-time", 0.0);
+    const auto first = static_cast<std::int64_t>(std::llround(start_time / dt));
+    const bool quiet = args.has("--quiet");
+
+    if (args.has("--csv")) {
+        if (!(duration > 0.0)) throw nodes::UsageError("--csv needs a duration (--duration or the wind config's)");
+        write_csv(span, wind, field, args.value("--csv"), first, static_cast<std::int64_t>(std::llround(duration / dt)), quiet);
+        return nodes::kExitOk;
+    }
+
+    nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
+    const dds::Writer<windloads_Gust> gust_writer(node.participant, node.gust);
+    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion);
+    const dds::ReadCondition motion_ready(motion_reader);
+    node.waitset.attach(motion_ready, 2);
+    auto hb = nodes::heartbeat(windloads_NODE_GUST, -1, windloads_NODE_STARTING);
+    node.heartbeat_writer.write(hb);
+
+    // Volatile topic: samples sent before a section's reader matched would be lost.
+    const std::size_t n_sections = span.sections.size();
+    if (!nodes::wait_until(node.waitset, signal, std::max(span.motion.timeout, 5.0),
+                           [&] { return gust_writer.matched_readers() >= n_sections; })) {
+        if (signal.requested()) return nodes::kExitOk;
+        std::fprintf(stderr, "windloads-gust: only %u of %zu sections subscribed to the gust topic\n", gust_writer.matched_readers(), n_sections);
+        return nodes::kExitPeerTimeout;
+    }
+
+    nodes::MotionSourceWatch source;
+    std::vector<windloads_Motion> motions;
+    std::vector<wind::GustValue> values;
+    double motion_time = start_time;
+    const double wall_start = nodes::now_seconds();
+    const std::int64_t last = duration > 0.0 ? first + static_cast<std::int64_t>(std::llround(duration / dt)) : INT64_MAX;
+    std::int64_t n = first;
+    double next_heartbeat = 0.0;
+    hb.state = windloads_NODE_RUNNING;
+    while (!signal.requested() && n < last) {
+        motions.clear();
+        motion_reader.take(motions);
+        for (const auto& m : motions) {
+            if (std::isfinite(m.time)) motion_time = std::max(motion_time, m.time);
+        }
+        source.take(node.heartbeat_reader);
+        if (source.done(true)) break;
+        const double horizon = (args.has("--real-time") ? start_time + nodes::now_seconds() - wall_start : motion_time) + wind.lead_time;
+        for (; n < last && static_cast<double>(n) * dt <= horizon; ++n) {
+            field.sample(n, values);
+            for (std::size_t i = 0; i < n_sections; ++i) {
+                gust_writer.write(windloads_Gust{span.sections[i].id, static_cast<double>(n) * dt, values[i].u, values[i].w});
+            }
+            hb.samples_published += static_cast<long long>(n_sections);
+            hb.last_step = n;
+        }
+        const double now = nodes::now_seconds();
+        if (now >= next_heartbeat) {
+            node.heartbeat_writer.write(hb);  // RUNNING once the first window is out
+            if (!quiet && next_heartbeat > 0.0) std::fprintf(stderr, "windloads-gust: t = %.2f s\n", static_cast<double>(n) * dt);
+            next_heartbeat = now + 1.0;
+        }
+        node.waitset.wait(DDS_MSECS(static_cast<long long>(std::max(1.0, std::min(100.0, 1000.0 * dt)))));
+    }
+    hb.state = windloads_NODE_FINISHED;
+    node.heartbeat_writer.write(hb);
+    return nodes::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return nodes::run_main("windloads-gust", [&] { return run(argc, argv); });
+}

@@ -76,7 +76,7 @@ target_compile_definitions(windloads-fit PRIVATE
   WINDLOADS_FIT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/tools/plot_fit.py")
 
 add_executable(windloads-bench src/tools/bench_main.cpp)
-target_link_libraries(windloads-bench PRIVATE windloads_config benchmark::benchmark)
+target_link_libraries(windloads-bench PRIVATE windloads_config windloads_wind benchmark::benchmark)
 target_compile_definitions(windloads-bench PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 

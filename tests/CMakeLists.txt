@@ -12,7 +12,8 @@ add_executable(windloads-unit-tests
   unit/test_span_config.cpp
   unit/test_indicial_fit.cpp
   unit/test_flutter_csv.cpp
-  unit/test_wind_field.cpp)
+  unit/test_wind_field.cpp
+  unit/test_wind_config.cpp)
 target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_config windloads_fit windloads_wind GTest::gtest_main)
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

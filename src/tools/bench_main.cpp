@@ -16,6 +16,7 @@
 
 #include "aero/section_model.hpp"
 #include "config/deck_loader.hpp"
+#include "wind/turbulence_field.hpp"
 
 using namespace windloads;
 
@@ -72,6 +73,37 @@ void section_step(benchmark::State& bench, aero::MemoryScheme scheme, aero::Kern
     bench.SetItemsProcessed(bench.iterations());
 }
 
+// Turbulence synthesis: one block of 4096 samples (2048 frequencies) for N points, with the
+// Markov factor (equal mean speeds) or the dense Cholesky (mean speeds differ).
+wind::TurbulenceField make_field(std::size_t n, bool dense) {
+    wind::FieldSettings s;
+    s.u = {0.1, 0.0, 100.0, 10.0};
+    s.w = {0.05, 0.0, 8.3, 6.5};
+    s.time_step = 0.05;
+    s.block_samples = 4096;
+    std::vector<wind::FieldPoint> points;
+    for (std::size_t i = 0; i < n; ++i) points.push_back({10.0 * static_cast<double>(i), dense ? 40.0 + 0.01 * static_cast<double>(i) : 40.0});
+    return wind::TurbulenceField(s, points);
+}
+
+void gust_block(benchmark::State& bench, bool dense) {
+    const auto field = make_field(static_cast<std::size_t>(bench.range(0)), dense);
+    std::int64_t k = 0;
+    for (auto _ : bench) benchmark::DoNotOptimize(field.synthesise_block(k++));
+    bench.counters["points"] = static_cast<double>(bench.range(0));
+}
+
+// Streaming: one time step for every point, block synthesis amortised over the B/2 steps it serves.
+void gust_step(benchmark::State& bench) {
+    auto field = make_field(static_cast<std::size_t>(bench.range(0)), false);
+    std::vector<wind::GustValue> out;
+    std::int64_t n = 0;
+    for (auto _ : bench) {
+        field.sample(n++, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -82,7 +114,11 @@ int main(int argc, char** argv) {
                 "Cost of one section step (Akashi, all four functions, ds = 0.01, s_L = 20):\n"
                 "  BM_SectionStep/exact                 recursive update, infinite memory\n"
                 "  BM_SectionStep/thesis_sum            thesis eq. 6.3, kernel from the formula every step\n"
-                "  BM_SectionStep/thesis_sum_tabulated  thesis eq. 6.3, kernel tabulated once\n\n"
+                "  BM_SectionStep/thesis_sum_tabulated  thesis eq. 6.3, kernel tabulated once\n"
+                "  BM_GustBlock/markov/N                one turbulence block (4096 samples, u and w) for N\n"
+                "                                       points, O(N) factor (equal mean speeds)\n"
+                "  BM_GustBlock/dense_cholesky/N        the same with a dense Cholesky per frequency\n"
+                "  BM_GustStep/markov/N                 one streamed time step for N points\n\n"
                 "Google Benchmark's own options follow (e.g. --benchmark_filter=REGEX,\n"
                 "--benchmark_repetitions=N, --benchmark_format=json).\n\n");
             break;
@@ -94,6 +130,9 @@ int main(int argc, char** argv) {
                                  aero::KernelEvaluation::on_the_fly);
     benchmark::RegisterBenchmark("BM_SectionStep/thesis_sum_tabulated", section_step, aero::MemoryScheme::thesis_sum,
                                  aero::KernelEvaluation::tabulated);
+    benchmark::RegisterBenchmark("BM_GustBlock/markov", gust_block, false)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_GustBlock/dense_cholesky", gust_block, true)->RangeMultiplier(2)->Range(8, 128)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_GustStep/markov", gust_step)->RangeMultiplier(4)->Range(8, 128);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     benchmark::RunSpecifiedBenchmarks();

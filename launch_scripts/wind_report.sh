@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Generates a wind field offline (windloads-gust --csv) for a span and a wind config, and writes
+# PNG plots of its PSDs and coherences against the targets and a table of its statistics.
+#
+# Usage: launch_scripts/wind_report.sh [--span FILE] [--wind FILE] [--duration S] [--out DIR]
+#   --span FILE      section positions and mean speeds (default config/spans/akashi_8_turbulent.yaml)
+#   --wind FILE      wind config (default: the span's gust.wind)
+#   --duration S     seconds of field (default 7200)
+#   --out DIR        output folder (default out/wind_report)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+span="$here/config/spans/akashi_8_turbulent.yaml"
+wind=()
+duration=7200
+out="$here/out/wind_report"
+while (($#)); do
+  case "$1" in
+    --span) span="$2"; shift 2 ;;
+    --wind) wind=(--wind "$2"); shift 2 ;;
+    --duration) duration="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "wind_report.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
+bin="${WINDLOADS_BIN:-$here/build}"
+mkdir -p "$out"
+"$bin/windloads-gust" --span "$span" "${wind[@]}" --csv "$out" --duration "$duration"
+/usr/bin/python3 "$here/src/tools/plot_wind.py" "$out" | tee "$out/wind_statistics.txt"

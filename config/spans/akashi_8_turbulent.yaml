@@ -15,6 +15,7 @@ gust:
 model:
   memory: exact
   interpolation: quadratic
+  initial_history: steady   # the wind has blown since ever: no start-up spike from the first gust
 motion:
   kind: harmonic
   dof: alpha

@@ -110,11 +110,18 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
             }
             for (std::size_t c = 0; c < channel_count; ++c) advance(functions_[c], state.weights[c], state.memory[c], x[c]);
         } else {
-            // Start from rest: no history before the first sample (an indicial step to x).
+            // From rest, no history: an indicial step to x.  Steady: x held since ever, where
+            // dy_j/ds = 0 gives y_j = a_j x (a b = 0 term stays 0).
             for (std::size_t c = 0; c < channel_count; ++c) {
                 state.memory[c] = ExactMemory{};
                 state.memory[c].last_input = x[c];
                 state.memory[c].previous_input = x[c];
+                if (p_.initial_history == InitialHistory::steady) {
+                    for (int j = 0; j < functions_[c].term_count(); ++j) {
+                        const auto& term = functions_[c].term(j);
+                        state.memory[c].y[static_cast<std::size_t>(j)] = term.b > 0.0 ? term.a * x[c] : 0.0;
+                    }
+                }
             }
         }
         for (std::size_t c = 0; c < channel_count; ++c) r[c] = response(functions_[c], state.memory[c]);
@@ -122,7 +129,9 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
         if (state.started && std::abs(ds - p_.thesis.step) > kSameStepTolerance * p_.thesis.step) {
             return invalid_loads(status::step_not_supported);
         }
-        push_sample(thesis_kernel_, state.history, x.data());
+        // Steady start: the window filled with the first input, as if held since ever.
+        const bool fill = !state.started && p_.initial_history == InitialHistory::steady;
+        for (std::size_t i = 0; i < (fill ? thesis_kernel_.lag_count() : 1); ++i) push_sample(thesis_kernel_, state.history, x.data());
         truncated_responses(thesis_kernel_, state.history, r.data());
     }
 

@@ -36,6 +36,11 @@ enum class GustAdmittance {
     kussner_type,  // w/U through the deck's psi_Lw, psi_Mw
 };
 
+enum class InitialHistory {
+    rest,    // nothing before the first sample: the first input is a step (an indicial response)
+    steady,  // the first sample's input held since ever: no start-up transient
+};
+
 struct ThesisSchemeSettings {
     double step = 0.01;           // ds, the only step the scheme accepts
     double memory_length = 20.0;  // s_L
@@ -53,6 +58,7 @@ struct SectionParameters {
     bool vertical_gust_drag_terms = true;  // (C_D' + C_L) w/U in drag, -C_D w/U in lift
     MemoryScheme scheme = MemoryScheme::exact;
     InputInterpolation interpolation = InputInterpolation::quadratic;  // exact scheme, exact_memory.hpp
+    InitialHistory initial_history = InitialHistory::rest;
     ThesisSchemeSettings thesis;
 };
 

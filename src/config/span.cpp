@@ -165,6 +165,9 @@ SpanConfig load_span_file(const std::string& path) {
         span.interpolation = choice(m, "interpolation", {"quadratic", "linear"}, "quadratic") == "linear"
                                  ? aero::InputInterpolation::linear
                                  : aero::InputInterpolation::quadratic;
+        span.initial_history = choice(m, "initial_history", {"rest", "steady"}, "rest") == "steady"
+                                   ? aero::InitialHistory::steady
+                                   : aero::InitialHistory::rest;
         if (m.has("thesis_memory_length")) span.thesis_memory_length = positive(m, "thesis_memory_length");
         m.finish();
     }
@@ -237,6 +240,7 @@ aero::SectionParameters section_parameters(const SpanConfig& span, const Section
     p.vertical_gust_drag_terms = span.vertical_gust_drag_terms;
     p.scheme = span.scheme;
     p.interpolation = span.interpolation;
+    p.initial_history = span.initial_history;
     p.thesis.step = 2.0 * s.mean_wind_speed * span.time_step / s.deck.width;
     p.thesis.memory_length = span.thesis_memory_length;
     return p;

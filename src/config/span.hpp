@@ -71,6 +71,7 @@ struct SpanConfig {
     bool vertical_gust_drag_terms = true;
     aero::MemoryScheme scheme = aero::MemoryScheme::exact;
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;
+    aero::InitialHistory initial_history = aero::InitialHistory::rest;
     double thesis_memory_length = 20.0;
     MotionConfig motion;
     std::vector<SectionConfig> sections;

@@ -276,3 +276,41 @@ TEST(SectionModel, RejectsInconsistentParameters) {
     p.influence_length = std::numeric_limits<double>::quiet_NaN();
     EXPECT_THROW(aero::SectionModel bad(p), std::invalid_argument);
 }
+
+TEST(SectionModel, SteadyInitialHistoryHasNoStartUpTransient) {
+    // Held inputs from the first sample on: with a steady start every load equals the first one,
+    // and that is the long-time value of a start from rest.
+    for (auto scheme : {aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum}) {
+        auto p = akashi_section();
+        p.scheme = scheme;
+        p.thesis.step = 2.0 * p.mean_wind_speed * 0.01 / p.deck.width;
+        p.initial_history = aero::InitialHistory::steady;
+        const aero::SectionModel model(p);
+        auto state = model.initial_state();
+        aero::SectionInput in;
+        in.alpha = 0.02;
+        in.hdot = 0.3;
+        in.w = 1.5;
+        in.u = 2.0;
+        const auto first = model.step(state, in);
+        for (int n = 1; n < 3000; ++n) {
+            in.time = 0.01 * n;
+            const auto l = model.step(state, in);
+            ASSERT_NEAR(l.total.lift, first.total.lift, 1e-9 * std::abs(first.total.lift)) << "n = " << n;
+            ASSERT_NEAR(l.total.moment, first.total.moment, 1e-9 * std::abs(first.total.moment)) << "n = " << n;
+        }
+        if (scheme == aero::MemoryScheme::exact) {
+            p.initial_history = aero::InitialHistory::rest;
+            const aero::SectionModel from_rest(p);
+            auto s2 = from_rest.initial_state();
+            aero::SectionLoads late;
+            for (int n = 0; n <= 60000; ++n) {  // s up to ~1350: e^{-0.008 s} ~ 2e-5
+                in.time = 0.01 * n;
+                late = from_rest.step(s2, in);
+            }
+            EXPECT_NEAR(late.total.lift, first.total.lift, 1e-4 * std::abs(first.total.lift));
+            EXPECT_GT(std::abs(from_rest.trial(from_rest.initial_state(), in).total.lift - first.total.lift),
+                      0.1 * std::abs(first.total.lift));  // a start from rest does jump
+        }
+    }
+}

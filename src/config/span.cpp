@@ -16,13 +16,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegree = kPi / 180.0;
 
-double positive(MapReader& m, const std::string& key) {
-    const YAML::Node n = m.required(key);
-    const double v = to_number(n, m, key);
-    if (!(v > 0.0)) m.fail(n, key, "must be > 0");
-    return v;
-}
-
 double optional_number(MapReader& m, const std::string& key, double fallback) {
     const YAML::Node n = m.optional(key);
     return n ? to_number(n, m, key) : fallback;
@@ -36,19 +29,6 @@ bool optional_bool(MapReader& m, const std::string& key, bool fallback) {
     } catch (const YAML::Exception&) {
         m.fail(n, key, "expected true or false");
     }
-}
-
-std::string choice(MapReader& m, const std::string& key, const std::vector<std::string>& allowed,
-                   const std::string& fallback) {
-    const YAML::Node n = m.optional(key);
-    if (!n) return fallback;
-    if (!n.IsScalar()) m.fail(n, key, "expected a text");
-    for (const auto& a : allowed) {
-        if (n.Scalar() == a) return a;
-    }
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    m.fail(n, key, "expected one of " + list + ", got '" + n.Scalar() + "'");
 }
 
 motion::DegreeOfFreedom dof_of(const std::string& s) {
@@ -79,12 +59,12 @@ SectionConfig read_section(const YAML::Node& node, const std::string& file, std:
     } catch (const ConfigError& e) {
         m.fail(deck, "deck", e.what());
     }
-    s.influence_length = positive(m, "influence_length");
-    s.mean_wind_speed = positive(m, "mean_wind_speed");
+    s.influence_length = m.positive("influence_length");
+    s.mean_wind_speed = m.positive("mean_wind_speed");
     s.static_angle = optional_number(m, "static_angle_deg", 0.0) * kDegree;
     if (m.has("motion")) {
         MapReader o = m.map("motion");
-        if (o.has("dof")) s.motion.dof = dof_of(choice(o, "dof", {"alpha", "heave"}, "alpha"));
+        if (o.has("dof")) s.motion.dof = dof_of(o.choice("dof", {"alpha", "heave"}, "alpha"));
         if (o.has("amplitude")) s.motion.amplitude = o.number("amplitude");
         if (o.has("phase_deg")) s.motion.phase = o.number("phase_deg") * kDegree;
         o.finish();
@@ -127,8 +107,8 @@ SpanConfig load_span_file(const std::string& path) {
         }
         d.finish();
     }
-    span.air_density = r.has("air_density") ? positive(r, "air_density") : 1.225;
-    span.time_step = positive(r, "time_step");
+    span.air_density = r.has("air_density") ? r.positive("air_density") : 1.225;
+    span.time_step = r.positive("time_step");
     const YAML::Node steps = r.required("steps");
     const double steps_value = to_number(steps, r, "steps");
     if (steps_value != std::floor(steps_value) || steps_value < 1 || steps_value > 1e10) {
@@ -138,8 +118,8 @@ SpanConfig load_span_file(const std::string& path) {
 
     if (r.has("gust")) {
         MapReader g = r.map("gust");
-        span.gust_from_dds = choice(g, "source", {"none", "dds"}, "none") == "dds";
-        if (g.has("timeout_s")) span.gust_timeout = positive(g, "timeout_s");
+        span.gust_from_dds = g.choice("source", {"none", "dds"}, "none") == "dds";
+        if (g.has("timeout_s")) span.gust_timeout = g.positive("timeout_s");
         if (g.has("wind")) {
             const YAML::Node wind = g.required("wind");
             if (!wind.IsScalar()) g.fail(wind, "wind", "expected a wind config file");
@@ -155,20 +135,20 @@ SpanConfig load_span_file(const std::string& path) {
     }
     if (r.has("model")) {
         MapReader m = r.map("model");
-        span.gust_admittance = choice(m, "gust_admittance", {"wagner_type", "kussner_type"}, "wagner_type") == "kussner_type"
+        span.gust_admittance = m.choice("gust_admittance", {"wagner_type", "kussner_type"}, "wagner_type") == "kussner_type"
                                    ? aero::GustAdmittance::kussner_type
                                    : aero::GustAdmittance::wagner_type;
         span.along_wind_gust_terms = optional_bool(m, "along_wind_gust_terms", true);
         span.vertical_gust_drag_terms = optional_bool(m, "vertical_gust_drag_terms", true);
-        span.scheme = choice(m, "memory", {"exact", "thesis"}, "exact") == "thesis" ? aero::MemoryScheme::thesis_sum
+        span.scheme = m.choice("memory", {"exact", "thesis"}, "exact") == "thesis" ? aero::MemoryScheme::thesis_sum
                                                                                 : aero::MemoryScheme::exact;
-        span.interpolation = choice(m, "interpolation", {"quadratic", "linear"}, "quadratic") == "linear"
+        span.interpolation = m.choice("interpolation", {"quadratic", "linear"}, "quadratic") == "linear"
                                  ? aero::InputInterpolation::linear
                                  : aero::InputInterpolation::quadratic;
-        span.initial_history = choice(m, "initial_history", {"rest", "steady"}, "rest") == "steady"
+        span.initial_history = m.choice("initial_history", {"rest", "steady"}, "rest") == "steady"
                                    ? aero::InitialHistory::steady
                                    : aero::InitialHistory::rest;
-        if (m.has("thesis_memory_length")) span.thesis_memory_length = positive(m, "thesis_memory_length");
+        if (m.has("thesis_memory_length")) span.thesis_memory_length = m.positive("thesis_memory_length");
         m.finish();
     }
 
@@ -185,18 +165,18 @@ SpanConfig load_span_file(const std::string& path) {
 
     MapReader m = r.map("motion");
     auto& mc = span.motion;
-    mc.kind = choice(m, "kind", {"harmonic", "csv"}, "harmonic") == "csv" ? MotionKind::table : MotionKind::harmonic;
+    mc.kind = m.choice("kind", {"harmonic", "csv"}, "harmonic") == "csv" ? MotionKind::table : MotionKind::harmonic;
     if (mc.kind == MotionKind::harmonic) {
-        mc.dof = dof_of(choice(m, "dof", {"alpha", "heave"}, "alpha"));
+        mc.dof = dof_of(m.choice("dof", {"alpha", "heave"}, "alpha"));
         mc.amplitude = m.number("amplitude");
         const bool has_hz = m.has("frequency_hz"), has_k = m.has("reduced_frequency");
         if (has_hz == has_k) m.fail(YAML::Node(), "", "give exactly one of 'frequency_hz' or 'reduced_frequency'");
         if (has_hz) {
-            mc.omega = 2.0 * kPi * positive(m, "frequency_hz");
+            mc.omega = 2.0 * kPi * m.positive("frequency_hz");
         } else {
             // k = omega B / (2U) of the first section: one frequency for the whole span.
             const auto& first = span.sections.front();
-            mc.omega = positive(m, "reduced_frequency") * 2.0 * first.mean_wind_speed / first.deck.width;
+            mc.omega = m.positive("reduced_frequency") * 2.0 * first.mean_wind_speed / first.deck.width;
         }
         mc.phase = optional_number(m, "phase_deg", 0.0) * kDegree;
         const double ramp_periods = optional_number(m, "ramp_periods", 0.0);
@@ -211,10 +191,10 @@ SpanConfig load_span_file(const std::string& path) {
         mc.table_file = p.lexically_normal().string();
         mc.table = load_motion_csv(mc.table_file);
     }
-    const std::string pacing = choice(m, "pacing", {"lock_step", "fixed_rate"}, "lock_step");
+    const std::string pacing = m.choice("pacing", {"lock_step", "fixed_rate"}, "lock_step");
     mc.pacing = pacing == "fixed_rate" ? Pacing::fixed_rate : Pacing::lock_step;
-    if (m.has("rate_hz")) mc.rate_hz = positive(m, "rate_hz");
-    if (m.has("timeout_s")) mc.timeout = positive(m, "timeout_s");
+    if (m.has("rate_hz")) mc.rate_hz = m.positive("rate_hz");
+    if (m.has("timeout_s")) mc.timeout = m.positive("timeout_s");
     m.finish();
     r.finish();
 

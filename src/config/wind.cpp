@@ -10,13 +10,8 @@ wind::ComponentSettings read_component(MapReader m) {
     const bool has_i = m.has("intensity"), has_s = m.has("sigma");
     if (has_i == has_s) m.fail(YAML::Node(), "", "give exactly one of 'intensity' (sigma / U) or 'sigma' [m/s]");
     const std::string level = has_i ? "intensity" : "sigma";
-    const YAML::Node n = m.required(level);
-    const double v = to_number(n, m, level);
-    if (!(v > 0.0)) m.fail(n, level, "must be > 0");
-    (has_i ? c.intensity : c.sigma) = v;
-    const YAML::Node L = m.required("length_scale");
-    c.length_scale = to_number(L, m, "length_scale");
-    if (!(c.length_scale > 0.0)) m.fail(L, "length_scale", "must be > 0 [m]");
+    (has_i ? c.intensity : c.sigma) = m.positive(level);
+    c.length_scale = m.positive("length_scale");
     const YAML::Node C = m.required("coherence_decay");
     c.coherence_decay = to_number(C, m, "coherence_decay");
     if (!(c.coherence_decay >= 0.0)) m.fail(C, "coherence_decay", "must be >= 0");
@@ -32,23 +27,15 @@ WindConfig load_wind_file(const std::string& path) {
     w.file = path;
     w.name = r.text("name");
     r.optional("description");
-    const YAML::Node model = r.required("spectrum");
-    if (!model.IsScalar() || (model.Scalar() != "von_karman" && model.Scalar() != "kaimal")) {
-        r.fail(model, "spectrum", "expected von_karman or kaimal");
-    }
-    w.field.model = model.Scalar() == "kaimal" ? wind::SpectrumModel::kaimal : wind::SpectrumModel::von_karman;
-    const YAML::Node dt = r.required("time_step");
-    w.field.time_step = to_number(dt, r, "time_step");
-    if (!(w.field.time_step > 0.0)) r.fail(dt, "time_step", "must be > 0 [s]");
+    r.required("spectrum");  // no default: the model must be named
+    w.field.model = r.choice("spectrum", {"von_karman", "kaimal"}, "") == "kaimal" ? wind::SpectrumModel::kaimal
+                                                                                   : wind::SpectrumModel::von_karman;
+    w.field.time_step = r.positive("time_step");
     const YAML::Node seed = r.required("seed");
     const double s = to_number(seed, r, "seed");
     if (s < 0 || s != std::floor(s) || s > 9.007199254740992e15) r.fail(seed, "seed", "expected a whole number >= 0");
     w.field.seed = static_cast<std::uint64_t>(s);
-    if (r.has("duration")) {
-        const YAML::Node d = r.required("duration");
-        w.duration = to_number(d, r, "duration");
-        if (!(w.duration > 0.0)) r.fail(d, "duration", "must be > 0 [s]");
-    }
+    if (r.has("duration")) w.duration = r.positive("duration");
     if (r.has("lead_time")) {
         const YAML::Node lead = r.required("lead_time");
         w.lead_time = to_number(lead, r, "lead_time");

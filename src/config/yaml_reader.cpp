@@ -91,6 +91,25 @@ std::vector<double> to_numbers(const YAML::Node& node, const MapReader& where, c
 
 double MapReader::number(const std::string& key) { return to_number(required(key), *this, key); }
 
+double MapReader::positive(const std::string& key) {
+    const YAML::Node n = required(key);
+    const double v = to_number(n, *this, key);
+    if (!(v > 0.0)) fail(n, key, "must be > 0");
+    return v;
+}
+
+std::string MapReader::choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) {
+    const YAML::Node n = optional(key);
+    if (!n) return fallback;
+    if (!n.IsScalar()) fail(n, key, "expected a text");
+    for (const auto& a : allowed) {
+        if (n.Scalar() == a) return a;
+    }
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    fail(n, key, "expected one of " + list + ", got '" + n.Scalar() + "'");
+}
+
 std::vector<double> MapReader::numbers(const std::string& key) { return to_numbers(required(key), *this, key); }
 
 std::string MapReader::text(const std::string& key) {

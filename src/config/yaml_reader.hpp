@@ -35,6 +35,9 @@ public:
     const std::string& file() const { return file_; }
 
     double number(const std::string& key);
+    double positive(const std::string& key);  // a number > 0
+    // One of the allowed words; fallback when the key is absent.
+    std::string choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback);
     std::string text(const std::string& key);
     std::vector<double> numbers(const std::string& key);
     MapReader map(const std::string& key);

@@ -46,7 +46,7 @@ TEST(WindConfig, ShippedConfigLoads) {
 }
 
 TEST(WindConfig, ErrorsNameFileLineAndKey) {
-    EXPECT_NE(error_of(replaced("spectrum: von_karman", "spectrum: dryden")).find(".yaml:2: spectrum: expected von_karman or kaimal"),
+    EXPECT_NE(error_of(replaced("spectrum: von_karman", "spectrum: dryden")).find(".yaml:2: spectrum: expected one of von_karman, kaimal"),
               std::string::npos);
     EXPECT_NE(error_of(replaced("time_step: 0.05", "time_step: 0")).find(".yaml:3: time_step: must be > 0"), std::string::npos);
     EXPECT_NE(error_of(replaced("seed: 3", "seed: -1")).find(".yaml:4: seed: expected a whole number"), std::string::npos);

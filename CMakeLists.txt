@@ -31,7 +31,8 @@ add_library(windloads_aero
   src/aero/static_coefficients.cpp
   src/aero/section_model.cpp
   src/aero/flutter_derivatives.cpp
-  src/aero/thin_airfoil.cpp)
+  src/aero/thin_airfoil.cpp
+  src/aero/state_codec.cpp)
 target_include_directories(windloads_aero PUBLIC src)
 
 # Turbulence: spectra, coherence, streamed spectral-representation synthesis (pure).
@@ -90,7 +91,7 @@ target_include_directories(windloads_dds PUBLIC src)
 target_compile_definitions(windloads_dds PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 # Process wiring: one small main() per node over a shared support file.
-add_library(windloads_nodes src/nodes/node_support.cpp)
+add_library(windloads_nodes src/nodes/node_support.cpp src/nodes/section_service.cpp)
 target_link_libraries(windloads_nodes PUBLIC windloads_dds windloads_cli)
 foreach(node section motion record gust)
   add_executable(windloads-${node} src/nodes/${node}_main.cpp)

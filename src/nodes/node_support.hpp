@@ -70,6 +70,10 @@ aero::SectionInput section_input(const windloads_Motion& m, double u, double w);
 windloads_Load load_sample(const windloads_Motion& m, const aero::SectionLoads& loads, double influence_length,
                            std::uint32_t extra_status, double compute_time);
 
+// Whole files: read, and written through a temporary and a rename (never half a file).
+std::vector<std::uint8_t> read_file(const std::string& path);
+void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
 // Seconds on the steady clock.
 double now_seconds();
 

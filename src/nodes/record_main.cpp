@@ -18,8 +18,10 @@ const char* kUsage = R"(Usage: windloads-record --span FILE --out DIR [options]
 
 Subscribes to the Load topic and writes one CSV per section, DIR/section_<id>.csv, with a header
 giving units and the sign convention. Checks that no step is missing or duplicated and prints a
-summary at the end. Loads flagged invalid (non-finite input) are written too, with their status,
-but do not count as the step's load. Ends when the motion source has finished and every step it
+summary at the end. Only committed loads are recorded (explicit steps and commits; trials are
+not); after a rollback the steps committed again are recorded again, not counted as duplicates.
+Loads flagged invalid (non-finite input) are written too, with their status, but do not count
+as the step's load. Ends when the motion source has finished and every step it
 sent is recorded (or 5 s after it finished), or on SIGINT/SIGTERM.
 
 Options:
@@ -110,8 +112,13 @@ int run(int argc, char** argv) {
         for (const auto& l : loads) {
             ++hb.samples_received;
             const auto it = records.find(l.section_id);
-            if (it == records.end()) continue;
+            if (it == records.end() || l.iteration > 0) continue;  // a trial is not the step's load
             auto& r = it->second;
+            if (l.iteration == windloads_MOTION_ROLLBACK) {
+                // The section went back to step l.step: the steps after it will be committed again.
+                if (!(l.status & windloads_LOAD_REJECTED)) r.next_step = std::min(r.next_step, l.step + 1);
+                continue;
+            }
             r.file << l.step << ',' << l.iteration << ',' << l.time << ',' << l.drag << ',' << l.lift << ',' << l.moment << ','
                    << l.drag_quasi_static << ',' << l.lift_quasi_static << ',' << l.moment_quasi_static << ','
                    << l.drag_self_excited << ',' << l.lift_self_excited << ',' << l.moment_self_excited << ','

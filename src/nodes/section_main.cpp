@@ -1,11 +1,15 @@
 // windloads-section: the wind loads of one deck section, served over DDS (see --help).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
+#include "aero/state_codec.hpp"
 #include "nodes/node_support.hpp"
+#include "nodes/section_service.hpp"
 #include "wind/gust_buffer.hpp"
 
 using namespace windloads;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -17,6 +21,15 @@ step, and publishes them on the Load topic. Every motion step is committed: the 
 once per step. A gust sample is paired with a motion by interpolating the buffered, time-stamped
 gust samples at the motion's time; with no gust source the gust is zero.
 
+Coupling (Motion.iteration): 0 an explicit step (computed and committed); >= 1 a trial, the
+load from the committed state, which stays; -1 commit the step with its last trial's input (the
+committed load comes back with iteration -1, equal to the last trial's bit for bit); -2 roll back
+to the state committed after the given step (the last 256 are kept).
+
+Checkpoints: with --checkpoint FILE the committed state is written (atomically) every
+--checkpoint-every committed steps (default 1), before that step's load goes out, and on
+SIGTERM; --resume restarts from FILE when it exists.
+
 Faults: a sample with a non-finite value gets a Load flagged invalid and does not advance the
 state; a duplicate or out-of-order step is rejected and counted; a step gap is flagged on the
 next load; a sample for a section not in the span is ignored and counted. All counters are in the
@@ -27,21 +40,47 @@ Options:
   --section ID        this node's section id in the span
   --domain N          DDS domain id (default: the span's dds.domain_id)
   --dds-config FILE   Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --checkpoint FILE   where to keep the committed state
+  --checkpoint-every N  committed steps between checkpoints (default 1)
+  --resume            start from the checkpoint FILE if it exists
   --help              this text
 
-Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config.
+Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config or checkpoint.
 )";
 
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;  // before any thread starts
-    const nodes::Args args(argc, argv, kUsage, {"--span", "--section", "--domain", "--dds-config"}, {});
+    const nodes::Args args(argc, argv, kUsage,
+                           {"--span", "--section", "--domain", "--dds-config", "--checkpoint", "--checkpoint-every"}, {"--resume"});
     const auto span = nodes::load_span(args);
     const long id = args.integer("--section", -1);
     const config::SectionConfig* section = span.section(static_cast<int>(id));
     if (!args.has("--section")) throw nodes::UsageError("missing --section (see --help)");
     if (!section) throw config::ConfigError(span.file + ": no section with id " + std::to_string(id));
     const aero::SectionModel model(config::section_parameters(span, *section));
-    aero::SectionState state = model.initial_state();
+    nodes::SectionService service(model, section->influence_length);
+    const std::string checkpoint_file = args.value("--checkpoint");
+    const long checkpoint_every = args.integer("--checkpoint-every", 1);
+    if (checkpoint_every < 1) throw nodes::UsageError("--checkpoint-every: expected >= 1");
+    if (args.has("--resume")) {
+        if (checkpoint_file.empty()) throw nodes::UsageError("--resume needs --checkpoint FILE");
+        if (fs::exists(checkpoint_file)) {
+            try {
+                service.restore(nodes::read_file(checkpoint_file));
+            } catch (const aero::CheckpointError& e) {
+                throw config::ConfigError(checkpoint_file + ": " + e.what());
+            }
+            std::fprintf(stderr, "windloads-section %d: resumed from %s at committed step %lld\n", section->id,
+                         checkpoint_file.c_str(), service.last_committed_step());
+        }
+    }
+    long long checkpointed = service.last_committed_step();
+    auto save = [&](bool force) {
+        if (checkpoint_file.empty() || service.last_committed_step() == checkpointed) return;
+        if (!force && service.last_committed_step() - checkpointed < checkpoint_every) return;
+        nodes::write_file_atomically(checkpoint_file, service.checkpoint());
+        checkpointed = service.last_committed_step();
+    };
 
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion);
@@ -59,7 +98,6 @@ int run(int argc, char** argv) {
     const auto& hb_writer = node.heartbeat_writer;
     const auto& hb_reader = node.heartbeat_reader;
 
-    auto hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
     wind::GustBuffer gusts;
     std::vector<windloads_Gust> gust_batch;
     auto drain_gusts = [&] {
@@ -73,28 +111,17 @@ int run(int argc, char** argv) {
         }
     };
 
-    long long last_step = -1;
     nodes::MotionSourceWatch source;
     double next_heartbeat = 0.0;
     std::vector<windloads_Motion> motions;
+    auto& hb = service.counters();
+    hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
 
     auto handle = [&](const windloads_Motion& m) {
-        ++hb.samples_received;
-        if (m.step == last_step) {
-            ++hb.rejected_duplicate;
-            return;
-        }
-        if (m.step < last_step) {
-            ++hb.rejected_out_of_order;
-            return;
-        }
         std::uint32_t extra = 0;
-        if (last_step >= 0 && m.step > last_step + 1) {
-            extra |= windloads_LOAD_STEP_GAP;
-            ++hb.step_gaps;
-        }
         double u = 0.0, w = 0.0;
-        if (gust_reader && std::isfinite(m.time)) {
+        // Only a sample that computes a load needs the gust (a commit reuses its trial's).
+        if (gust_reader && m.iteration >= 0 && std::isfinite(m.time)) {
             const double t = m.time;
             nodes::wait_until(waitset, signal, span.gust_timeout, [&] {
                 drain_gusts();
@@ -108,22 +135,16 @@ int run(int argc, char** argv) {
                 extra |= windloads_LOAD_GUST_UNAVAILABLE;
             }
         }
-        const double start = nodes::now_seconds();
-        const auto loads = model.step(state, nodes::section_input(m, u, w));
-        const double compute = nodes::now_seconds() - start;
-        if (!loads.valid()) {
-            ++hb.non_finite_inputs;
-        } else {
-            last_step = m.step;  // an invalid sample leaves the step open: a corrected resend is accepted
+        if (const auto load = service.handle(m, u, w, extra)) {
+            save(false);  // the committed state is on disk before its load goes out
+            load_writer.write(*load);
         }
-        load_writer.write(nodes::load_sample(m, loads, section->influence_length, extra, compute));
-        ++hb.samples_published;
     };
 
     while (!signal.requested()) {
         const double now = nodes::now_seconds();
         if (now >= next_heartbeat) {
-            hb.last_step = last_step;
+            hb.last_step = service.last_committed_step();
             hb_writer.write(hb);
             next_heartbeat = now + 1.0;
         }
@@ -136,10 +157,11 @@ int run(int argc, char** argv) {
             else if (!span.section(m.section_id)) ++hb.unknown_section;
         }
         source.take(hb_reader);
-        if (source.done(last_step >= source.last_step())) break;
+        if (source.done(service.last_committed_step() >= source.last_step())) break;
     }
+    save(true);
     hb.state = windloads_NODE_FINISHED;
-    hb.last_step = last_step;
+    hb.last_step = service.last_committed_step();
     hb_writer.write(hb);
     if (hb.rejected_duplicate || hb.rejected_out_of_order || hb.non_finite_inputs || hb.step_gaps || hb.unknown_section) {
         std::fprintf(stderr,

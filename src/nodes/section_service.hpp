@@ -1,0 +1,59 @@
+// What a section node does with one Motion sample, apart from DDS: explicit steps, trials,
+// commits and rollbacks on the section model, with the counters of the heartbeat.
+//
+//   MOTION_EXPLICIT (0)   compute the step's load from the committed state and commit it
+//   trial (>= 1)          the load from the committed state; the state stays; the input is kept
+//   MOTION_COMMIT (-1)    commit the step with its last trial's input: the committed load is the
+//                         last trial's, bit for bit
+//   MOTION_ROLLBACK (-2)  return to the state committed after `step` (kept for the last 256 steps)
+//
+// A step is the one after the last committed one; a non-finite input or a rejected command does
+// not change the state.  The same inputs always give the same loads.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "aero/section_model.hpp"
+#include "windloads.h"
+
+namespace windloads::nodes {
+
+class SectionService {
+public:
+    SectionService(const aero::SectionModel& model, double influence_length);
+
+    // The load to publish for the sample, or nothing (a rejected duplicate or out-of-order step).
+    // u, w: the gust at the sample's time; extra: status bits the caller adds (gust unavailable).
+    std::optional<windloads_Load> handle(const windloads_Motion& m, double u, double w, std::uint32_t extra);
+
+    long long last_committed_step() const { return last_step_; }
+    const windloads_Heartbeat& counters() const { return counters_; }
+    windloads_Heartbeat& counters() { return counters_; }
+
+    // Checkpoint of the committed state and its step; restore refuses a foreign checkpoint.
+    std::vector<std::uint8_t> checkpoint() const;
+    void restore(const std::vector<std::uint8_t>& bytes);
+
+private:
+    windloads_Load reply(const windloads_Motion& m, const aero::SectionLoads& loads, std::uint32_t extra, double compute);
+    windloads_Load rejected(const windloads_Motion& m);
+    void remember_commit();
+
+    const aero::SectionModel& model_;
+    double influence_length_;
+    std::uint64_t fingerprint_;
+    aero::SectionState state_;
+    long long last_step_ = -1;
+    struct Trial {
+        long long step;
+        aero::SectionInput input;
+    };
+    std::optional<Trial> trial_;
+    std::deque<std::pair<long long, aero::SectionState>> committed_;  // for rollbacks
+    windloads_Heartbeat counters_{};
+};
+
+}  // namespace windloads::nodes

@@ -116,7 +116,7 @@ int run(int argc, char** argv) {
             auto& r = it->second;
             if (l.iteration == windloads_MOTION_ROLLBACK) {
                 // The section went back to step l.step: the steps after it will be committed again.
-                if (!(l.status & windloads_LOAD_REJECTED)) r.next_step = std::min(r.next_step, l.step + 1);
+                if (!(l.status & windloads_LOAD_REJECTED)) r.next_step = std::min<long long>(r.next_step, l.step + 1);
                 continue;
             }
             r.file << l.step << ',' << l.iteration << ',' << l.time << ',' << l.drag << ',' << l.lift << ',' << l.moment << ','

@@ -98,5 +98,13 @@ foreach(node section motion record gust)
   target_link_libraries(windloads-${node} PRIVATE windloads_nodes)
 endforeach()
 
+# The client library for structural solvers (C++ and C interfaces) and its minimal C example.
+add_library(windloads_client src/client/client.cpp src/client/client_c.cpp)
+target_include_directories(windloads_client PUBLIC src/client)
+target_link_libraries(windloads_client PRIVATE windloads_dds)
+target_compile_definitions(windloads_client PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_executable(windloads-client-example src/client/example_client.c)
+target_link_libraries(windloads-client-example PRIVATE windloads_client m)
+
 enable_testing()
 add_subdirectory(tests)

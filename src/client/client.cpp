@@ -1,0 +1,214 @@
+#include "windloads/client.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "dds/topics.hpp"
+
+namespace windloads {
+
+namespace {
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+bool SectionLoad::valid() const { return (status & windloads_LOAD_INVALID_MASK) == 0; }
+
+struct Client::Impl {
+    Impl(std::vector<int> ids, const ClientOptions& o)
+        : sections(std::move(ids)),
+          options(o),
+          participant((dds::select_configuration(o.dds_config), static_cast<dds_domainid_t>(o.domain))),
+          motion_topic(participant, o.motion_topic),
+          load_topic(participant, o.load_topic),
+          heartbeat_topic(participant, o.heartbeat_topic),
+          motion_writer(participant, motion_topic),
+          load_reader(participant, load_topic),
+          heartbeat_writer(participant, heartbeat_topic),
+          heartbeat_reader(participant, heartbeat_topic),
+          waitset(participant),
+          load_ready(load_reader),
+          heartbeat_ready(heartbeat_reader) {
+        if (sections.empty()) throw std::invalid_argument("a client needs at least one section");
+        if (std::set<int>(sections.begin(), sections.end()).size() != sections.size()) {
+            throw std::invalid_argument("a section is named twice");
+        }
+        waitset.attach(load_ready, 1);
+        waitset.attach(heartbeat_ready, 2);
+        beat(windloads_NODE_RUNNING);
+    }
+
+    void beat(windloads_NodeState state) {
+        windloads_Heartbeat hb{};
+        hb.node_kind = windloads_NODE_MOTION;
+        hb.section_id = -1;
+        hb.state = state;
+        hb.last_step = last_committed;
+        heartbeat_writer.write(hb);
+        last_beat = now();
+    }
+
+    // Sends the samples, then waits for one reply per section with (step, iteration); resends
+    // to the silent ones every resend_interval.
+    std::vector<windloads_Load> round_trip(const std::vector<windloads_Motion>& samples) {
+        const long long step = samples.front().step;
+        const int iteration = samples.front().iteration;
+        std::map<int, windloads_Load> replies;
+        for (const auto& s : samples) motion_writer.write(s);
+        const double start = now();
+        double last_send = start;
+        std::vector<windloads_Load> loads;
+        while (replies.size() < sections.size()) {
+            loads.clear();
+            load_reader.take(loads);
+            for (const auto& l : loads) {
+                if (l.step == step && l.iteration == iteration) replies[l.section_id] = l;
+            }
+            if (replies.size() >= sections.size()) break;
+            const double t = now();
+            if (t - start > options.timeout) {
+                std::vector<int> silent;
+                std::string names;
+                for (int id : sections) {
+                    if (!replies.count(id)) {
+                        silent.push_back(id);
+                        names += (names.empty() ? "" : ", ") + std::to_string(id);
+                    }
+                }
+                throw ClientTimeout("step " + std::to_string(step) + " iteration " + std::to_string(iteration) +
+                                        ": no answer after " + std::to_string(options.timeout) + " s from section(s) " + names,
+                                    silent);
+            }
+            if (t - last_send > options.resend_interval) {
+                for (const auto& s : samples) {
+                    if (!replies.count(s.section_id)) motion_writer.write(s);
+                }
+                last_send = t;
+            }
+            if (t - last_beat > 1.0) beat(windloads_NODE_RUNNING);
+            std::vector<windloads_Heartbeat> beats;
+            heartbeat_reader.take(beats);  // keeps the heartbeat condition from firing again and again
+            waitset.wait(DDS_MSECS(100));
+        }
+        std::vector<windloads_Load> ordered;
+        for (int id : sections) ordered.push_back(replies[id]);
+        return ordered;
+    }
+
+    static SectionLoad to_load(const windloads_Load& l) {
+        return {l.drag, l.lift, l.moment, l.influence_length, l.status};
+    }
+
+    std::vector<int> sections;
+    ClientOptions options;
+    dds::Participant participant;
+    dds::Topic<windloads_Motion> motion_topic;
+    dds::Topic<windloads_Load> load_topic;
+    dds::Topic<windloads_Heartbeat> heartbeat_topic;
+    dds::Writer<windloads_Motion> motion_writer;
+    dds::Reader<windloads_Load> load_reader;
+    dds::Writer<windloads_Heartbeat> heartbeat_writer;
+    dds::Reader<windloads_Heartbeat> heartbeat_reader;
+    dds::WaitSet waitset;
+    dds::ReadCondition load_ready, heartbeat_ready;
+    long long last_committed = -1;
+    double last_beat = 0.0;
+    bool finished = false;
+};
+
+Client::Client(std::vector<int> sections, ClientOptions options)
+    : impl_(std::make_unique<Impl>(std::move(sections), options)) {}
+
+Client::~Client() {
+    try {
+        finish();
+    } catch (...) {
+        // a destructor reports nothing; finish() is there to call explicitly
+    }
+}
+
+void Client::wait_for_sections(double timeout_seconds) {
+    auto& m = *impl_;
+    std::set<int> alive;
+    const double start = now();
+    std::vector<windloads_Heartbeat> beats;
+    while (alive.size() < m.sections.size() || m.motion_writer.matched_readers() < m.sections.size() ||
+           m.load_reader.matched_writers() < m.sections.size()) {
+        beats.clear();
+        m.heartbeat_reader.take(beats);
+        for (const auto& b : beats) {
+            if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING &&
+                std::find(m.sections.begin(), m.sections.end(), b.section_id) != m.sections.end()) {
+                alive.insert(b.section_id);
+            }
+        }
+        if (now() - start > timeout_seconds) {
+            std::vector<int> silent;
+            std::string names;
+            for (int id : m.sections) {
+                if (!alive.count(id)) {
+                    silent.push_back(id);
+                    names += (names.empty() ? "" : ", ") + std::to_string(id);
+                }
+            }
+            throw ClientTimeout("no heartbeat after " + std::to_string(timeout_seconds) + " s from section(s) " +
+                                    (names.empty() ? "(all alive, DDS not matched yet)" : names),
+                                silent);
+        }
+        m.waitset.wait(DDS_MSECS(100));
+    }
+}
+
+std::vector<SectionLoad> Client::exchange(long long step, int iteration, double time, const std::vector<SectionMotion>& motion) {
+    auto& m = *impl_;
+    if (motion.size() != m.sections.size()) throw std::invalid_argument("one motion per section is needed");
+    if (iteration < 0) throw std::invalid_argument("iteration must be 0 (explicit) or >= 1 (trial)");
+    std::vector<windloads_Motion> samples;
+    for (std::size_t i = 0; i < motion.size(); ++i) {
+        samples.push_back({m.sections[i], step, iteration, time, motion[i].h, motion[i].hdot, motion[i].alpha, motion[i].alphadot});
+    }
+    std::vector<SectionLoad> out;
+    for (const auto& l : m.round_trip(samples)) out.push_back(Impl::to_load(l));
+    if (iteration == 0) m.last_committed = step;
+    return out;
+}
+
+std::vector<SectionLoad> Client::commit(long long step) {
+    auto& m = *impl_;
+    std::vector<windloads_Motion> samples;
+    for (int id : m.sections) samples.push_back({id, step, windloads_MOTION_COMMIT, 0.0, 0.0, 0.0, 0.0, 0.0});
+    std::vector<SectionLoad> out;
+    for (const auto& l : m.round_trip(samples)) {
+        if (l.status & windloads_LOAD_REJECTED) {
+            throw std::runtime_error("section " + std::to_string(l.section_id) + " has no trial of step " + std::to_string(step) +
+                                     " to commit");
+        }
+        out.push_back(Impl::to_load(l));
+    }
+    m.last_committed = step;
+    return out;
+}
+
+void Client::rollback(long long step) {
+    auto& m = *impl_;
+    std::vector<windloads_Motion> samples;
+    for (int id : m.sections) samples.push_back({id, step, windloads_MOTION_ROLLBACK, 0.0, 0.0, 0.0, 0.0, 0.0});
+    for (const auto& l : m.round_trip(samples)) {
+        if (l.status & windloads_LOAD_REJECTED) {
+            throw std::runtime_error("section " + std::to_string(l.section_id) + " cannot roll back to step " +
+                                     std::to_string(step) + " (too old, or not committed)");
+        }
+    }
+    m.last_committed = step;
+}
+
+void Client::finish() {
+    auto& m = *impl_;
+    if (m.finished) return;
+    m.beat(windloads_NODE_FINISHED);
+    m.finished = true;
+}
+
+}  // namespace windloads

@@ -1,0 +1,87 @@
+// The C interface of the client (windloads/client.h) over the C++ one.
+#include "windloads/client.h"
+
+#include <string>
+
+#include "windloads/client.hpp"
+
+struct wl_client {
+    std::unique_ptr<windloads::Client> client;
+    std::string error;
+    std::size_t n = 0;
+};
+
+namespace {
+template <typename F>
+int guarded(wl_client* c, F&& f) {
+    if (!c) return 2;
+    try {
+        f();
+        c->error.clear();
+        return 0;
+    } catch (const windloads::ClientTimeout& e) {
+        c->error = e.what();
+        return 1;
+    } catch (const std::exception& e) {
+        c->error = e.what();
+        return 2;
+    }
+}
+
+void copy_loads(const std::vector<windloads::SectionLoad>& loads, double* out) {
+    if (!out) return;
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+        out[3 * i] = loads[i].drag;
+        out[3 * i + 1] = loads[i].lift;
+        out[3 * i + 2] = loads[i].moment;
+    }
+}
+}  // namespace
+
+extern "C" {
+
+wl_client* wl_client_create(int n_sections, const int* section_ids, int domain, const char* dds_config, double timeout_s) {
+    if (n_sections <= 0 || !section_ids) return nullptr;
+    try {
+        windloads::ClientOptions o;
+        o.domain = domain;
+        if (dds_config) o.dds_config = dds_config;
+        if (timeout_s > 0) o.timeout = timeout_s;
+        auto c = std::make_unique<wl_client>();
+        c->client = std::make_unique<windloads::Client>(std::vector<int>(section_ids, section_ids + n_sections), o);
+        c->n = static_cast<std::size_t>(n_sections);
+        return c.release();
+    } catch (...) {
+        return nullptr;
+    }
+}
+
+int wl_client_wait_for_sections(wl_client* c, double timeout_s) {
+    return guarded(c, [&] { c->client->wait_for_sections(timeout_s); });
+}
+
+int wl_client_exchange(wl_client* c, long long step, int iteration, double time, const double* motions, double* loads) {
+    return guarded(c, [&] {
+        std::vector<windloads::SectionMotion> m(c->n);
+        for (std::size_t i = 0; i < c->n; ++i) m[i] = {motions[4 * i], motions[4 * i + 1], motions[4 * i + 2], motions[4 * i + 3]};
+        copy_loads(c->client->exchange(step, iteration, time, m), loads);
+    });
+}
+
+int wl_client_commit(wl_client* c, long long step, double* loads) {
+    return guarded(c, [&] { copy_loads(c->client->commit(step), loads); });
+}
+
+int wl_client_rollback(wl_client* c, long long step) {
+    return guarded(c, [&] { c->client->rollback(step); });
+}
+
+int wl_client_finish(wl_client* c) {
+    return guarded(c, [&] { c->client->finish(); });
+}
+
+const char* wl_client_last_error(const wl_client* c) { return c ? c->error.c_str() : "no client"; }
+
+void wl_client_destroy(wl_client* c) { delete c; }
+
+}  // extern "C"

@@ -1,0 +1,91 @@
+// windloads client for structural solvers: exchange deck motions for wind loads with the section
+// nodes of a span, without knowing DDS.
+//
+//     windloads::Client client({1, 2, 3});            // the sections this solver drives
+//     client.wait_for_sections(30.0);
+//     for (long long n = 0; n < steps; ++n) {
+//         for (int i = 1; ; ++i) {                      // implicit coupling: trials, then commit
+//             auto loads = client.exchange(n, i, t, motions);
+//             ... solve the structure with loads, update motions; break when converged ...
+//         }
+//         client.commit(n);                             // the sections advance with the last trial
+//     }
+//     client.finish();
+//
+// Semantics (synchronous): every call returns when every section has answered, or throws
+// ClientTimeout naming the silent ones.  Iteration 0 is an explicit step (computed and committed
+// at once); iteration >= 1 a trial, computed from the committed state, which it does not change;
+// the same inputs always give the same loads.  A section that does not answer is sent the
+// request again every resend_interval (a restarted node has missed it), until timeout.
+//
+// Sign convention (Scanlan): h, hdot positive DOWN, alpha nose-up; drag downwind, lift positive
+// DOWN, moment nose-up; loads per unit span [N/m, N m/m], nodal = load * influence_length.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace windloads {
+
+struct SectionMotion {
+    double h = 0.0;         // [m], positive down
+    double hdot = 0.0;      // [m/s]
+    double alpha = 0.0;     // [rad], nose-up, total
+    double alphadot = 0.0;  // [rad/s]
+};
+
+struct SectionLoad {
+    double drag = 0.0;    // [N/m], downwind
+    double lift = 0.0;    // [N/m], positive down
+    double moment = 0.0;  // [N m/m], nose-up
+    double influence_length = 0.0;  // [m]
+    std::uint32_t status = 0;       // Load status bits (idl/windloads.idl)
+    bool valid() const;             // not flagged invalid or rejected
+};
+
+struct ClientOptions {
+    int domain = 0;
+    std::string dds_config;  // empty: $CYCLONEDDS_URI, else the project's config/dds/loopback.xml
+    std::string motion_topic = "windloads_motion";
+    std::string load_topic = "windloads_load";
+    std::string heartbeat_topic = "windloads_heartbeat";
+    double timeout = 30.0;          // [s] for every call
+    double resend_interval = 1.0;   // [s]
+};
+
+class ClientTimeout : public std::runtime_error {
+public:
+    ClientTimeout(const std::string& what, std::vector<int> silent) : std::runtime_error(what), silent_(std::move(silent)) {}
+    const std::vector<int>& silent_sections() const { return silent_; }
+
+private:
+    std::vector<int> silent_;
+};
+
+class Client {
+public:
+    explicit Client(std::vector<int> sections, ClientOptions options = {});
+    ~Client();
+    Client(const Client&) = delete;
+    Client& operator=(const Client&) = delete;
+
+    // Waits for every section's heartbeat and for the DDS match both ways.
+    void wait_for_sections(double timeout_seconds);
+    // The motion of every section, in the constructor's order; the loads in the same order.
+    std::vector<SectionLoad> exchange(long long step, int iteration, double time, const std::vector<SectionMotion>& motion);
+    // Commits step with every section's last trial; returns the committed loads (= that trial's).
+    std::vector<SectionLoad> commit(long long step);
+    // Every section returns to the state committed after step (-1: the initial state).
+    void rollback(long long step);
+    // Tells the sections (and a recorder) that the run is over.
+    void finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace windloads

@@ -40,6 +40,10 @@ add_library(windloads_wind src/wind/spectra.cpp src/wind/turbulence_field.cpp)
 target_include_directories(windloads_wind PUBLIC src)
 target_link_libraries(windloads_wind PUBLIC Eigen3::Eigen)
 
+# Example structural models and partitioned coupling (pure).
+add_library(windloads_structure src/structure/section_oscillator.cpp src/structure/coupling.cpp src/structure/flutter.cpp)
+target_link_libraries(windloads_structure PUBLIC windloads_aero Eigen3::Eigen)
+
 # Identification of indicial functions from flutter derivatives (pure; Eigen's LM).
 add_library(windloads_fit src/fit/indicial_fit.cpp)
 target_link_libraries(windloads_fit PUBLIC windloads_aero Eigen3::Eigen)
@@ -53,8 +57,9 @@ add_library(windloads_config
   src/config/deck_loader.cpp
   src/config/span.cpp
   src/config/flutter_csv.cpp
-  src/config/wind.cpp)
-target_link_libraries(windloads_config PUBLIC windloads_aero windloads_motion windloads_wind yaml-cpp)
+  src/config/wind.cpp
+  src/config/structure.cpp)
+target_link_libraries(windloads_config PUBLIC windloads_aero windloads_motion windloads_wind windloads_structure yaml-cpp)
 
 # Command-line handling of every executable.
 add_library(windloads_cli src/cli/args.cpp)
@@ -103,6 +108,11 @@ add_library(windloads_client src/client/client.cpp src/client/client_c.cpp)
 target_include_directories(windloads_client PUBLIC src/client)
 target_link_libraries(windloads_client PRIVATE windloads_dds)
 target_compile_definitions(windloads_client PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+add_executable(windloads-solver src/tools/solver_main.cpp)
+target_link_libraries(windloads-solver PRIVATE windloads_client windloads_structure windloads_cli)
+add_executable(windloads-flutter src/tools/flutter_main.cpp)
+target_link_libraries(windloads-flutter PRIVATE windloads_structure windloads_cli)
+target_compile_definitions(windloads-flutter PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_executable(windloads-client-example src/client/example_client.c)
 target_link_libraries(windloads-client-example PRIVATE windloads_client m)
 

@@ -5,12 +5,16 @@
 #
 # Usage: launch_scripts/span.sh [--span FILE] [--out DIR] [--domain N] [--dds-config FILE]
 #                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
+#                               [--solver "ARGS"]
 #   --span FILE        span config (default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
 #   --domain N         DDS domain id (default: the span's)
 #   --dds-config FILE  Cyclone DDS XML (default config/dds/loopback.xml)
 #   --steps N, --pacing MODE   passed to windloads-motion
 #   --no-plot          skip the PNG of the recorded loads
+#   --solver "ARGS"    the time master is windloads-solver --span FILE ARGS (a structural solver
+#                      coupled to the sections) instead of the forced-motion node; no recorder
+#                      (the solver's --out has the loads)
 # Exit status: that of the motion node if it failed, else the recorder's (0 = every step recorded).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -20,6 +24,7 @@ dds_config="$here/config/dds/loopback.xml"
 domain=()
 motion_args=()
 plot=1
+solver=""
 while (($#)); do
   case "$1" in
     --span) span="$2"; shift 2 ;;
@@ -28,7 +33,8 @@ while (($#)); do
     --dds-config) dds_config="$2"; shift 2 ;;
     --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
     --no-plot) plot=0; shift ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --solver) solver="$2"; plot=0; shift 2 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -60,9 +66,12 @@ trap 'echo "span.sh: interrupted, stopping every node" >&2; cleanup; exit 130' I
 sections=$("$bin/windloads-motion" --span "$span" --list-sections)
 gust_source=$("$bin/windloads-motion" --span "$span" --gust-source)
 echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
-"$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
-record_pid=$!
-pids+=("$record_pid")
+record_pid=""
+if [[ -z "$solver" ]]; then
+  "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
+  record_pid=$!
+  pids+=("$record_pid")
+fi
 for id in $sections; do
   "$bin/windloads-section" --span "$span" --section "$id" "${domain[@]}" >"$out/logs/section_$id.log" 2>&1 &
   pids+=($!)
@@ -71,22 +80,27 @@ if [[ "$gust_source" == dds ]]; then
   "$bin/windloads-gust" --span "$span" --quiet "${domain[@]}" >"$out/logs/gust.log" 2>&1 &
   pids+=($!)
 fi
-"$bin/windloads-motion" --span "$span" --wait-recorder "${domain[@]}" "${motion_args[@]}" \
-  > >(tee "$out/logs/motion.log") 2>&1 &
+if [[ -n "$solver" ]]; then
+  # shellcheck disable=SC2086  # ARGS is a word list by design
+  "$bin/windloads-solver" --span "$span" "${domain[@]}" $solver > >(tee "$out/logs/solver.log") 2>&1 &
+else
+  "$bin/windloads-motion" --span "$span" --wait-recorder "${domain[@]}" "${motion_args[@]}" \
+    > >(tee "$out/logs/motion.log") 2>&1 &
+fi
 motion_pid=$!
 pids+=("$motion_pid")
 
 motion_status=0
 wait "$motion_pid" || motion_status=$?
 record_status=0
-if ((motion_status == 0)); then
+if ((motion_status == 0)) && [[ -n "$record_pid" ]]; then
   wait "$record_pid" || record_status=$?
 fi
 cleanup
-cat "$out/logs/record.log"
+[[ -n "$record_pid" ]] && cat "$out/logs/record.log"
 for id in $sections; do grep -h "windloads-section" "$out/logs/section_$id.log" 2>/dev/null || true; done
 if ((motion_status != 0)); then
-  echo "span.sh: windloads-motion failed (exit $motion_status); see $out/logs" >&2
+  echo "span.sh: the time master failed (exit $motion_status); see $out/logs" >&2
   exit "$motion_status"
 fi
 if ((plot)) && [[ -x /usr/bin/python3 ]]; then

@@ -1,0 +1,75 @@
+// Partitioned coupling of section oscillators with the wind loads (preCICE-style), independent of
+// the transport: the loads come from a LoadProvider, in-process or over DDS.
+//
+//  explicit  one exchange per step: the structure advances to t + dt with the loads of t (the
+//            thesis' coupling with ANSYS, one step late), then the motion at t + dt is sent as an
+//            explicit step, committed at once.
+//  implicit  per step, sub-iterations: a trial motion at t + dt goes out, its loads drive the
+//            structure to t + dt, the new motion is the next trial, with Aitken's dynamic
+//            relaxation on the residual, until the change in motion is below the tolerance; then
+//            the step is committed (the sections advance with the last trial).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "aero/section_model.hpp"
+#include "structure/section_oscillator.hpp"
+
+namespace windloads::structure {
+
+struct SectionKinematics {
+    double h, hdot, alpha, alphadot;  // alpha total (static angle included)
+};
+
+struct SectionForce {
+    double lift, moment;  // per unit span
+};
+
+// Where loads come from.  exchange(iteration 0) computes and commits; >= 1 is a trial.
+class LoadProvider {
+public:
+    virtual ~LoadProvider() = default;
+    virtual std::vector<SectionForce> exchange(long long step, int iteration, double time,
+                                               const std::vector<SectionKinematics>& motion) = 0;
+    virtual void commit(long long step) = 0;
+};
+
+// The section models themselves, in this process: trial = step on a copy, commit = step.
+class InProcessLoads : public LoadProvider {
+public:
+    explicit InProcessLoads(std::vector<aero::SectionParameters> sections);
+    std::vector<SectionForce> exchange(long long step, int iteration, double time,
+                                       const std::vector<SectionKinematics>& motion) override;
+    void commit(long long step) override;
+
+private:
+    std::vector<aero::SectionModel> models_;
+    std::vector<aero::SectionState> states_;
+    std::vector<aero::SectionInput> last_trial_;
+};
+
+enum class Coupling { explicit_staggered, implicit_aitken };
+
+struct CouplingSettings {
+    Coupling scheme = Coupling::implicit_aitken;
+    double time_step = 0.01;   // [s]
+    long long steps = 1000;
+    double tolerance = 1e-8;   // on the change in motion, relative to its size (+ 1e-12 absolute)
+    int max_iterations = 50;
+    double initial_relaxation = 0.5;
+};
+
+struct StepRecord {
+    double time;
+    std::vector<OscillatorState> state;    // per section, deviation from the static angle
+    std::vector<SectionForce> force;       // committed loads
+    int iterations;                        // exchanges this step took
+};
+
+// Runs the coupled simulation from the initial states (static angles added to alpha for the
+// aerodynamics).  Throws std::runtime_error when an implicit step does not converge.
+std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& structure, const std::vector<double>& static_angles,
+                                    std::vector<OscillatorState> initial, LoadProvider& loads, const CouplingSettings& settings);
+
+}  // namespace windloads::structure

@@ -1,0 +1,55 @@
+// Frequency-domain flutter of a section oscillator with the equivalent flutter derivatives of a
+// deck's indicial model (MODEL.md; Scanlan's form, h down, lift down):
+//
+//   m (h'' + 2 zeta_h w_h h' + w_h^2 h) = q B   [K H1 h'/U + K H2 B a'/U + K^2 H3 a + K^2 H4 h/B]
+//   I (a'' + 2 zeta_a w_a a' + w_a^2 a) = q B^2 [K A1 h'/U + K A2 B a'/U + K^2 A3 a + K^2 A4 h/B]
+//
+// with K = B w / U at the response frequency w.  For each mode, iterate w: evaluate the
+// derivatives at K, solve the 4x4 state eigenproblem, take the eigenvalue that continues the
+// mode, until w settles; its damping ratio is -Re(lambda)/|lambda|.  The flutter speed is the
+// lowest U at which a mode's damping crosses zero (bracketed on a speed grid, then bisection).
+#pragma once
+
+#include <vector>
+
+#include "aero/deck.hpp"
+#include "structure/section_oscillator.hpp"
+
+namespace windloads::structure {
+
+struct ModalDamping {
+    double frequency = 0.0;  // [Hz]
+    double damping = 0.0;    // ratio of critical
+    bool converged = false;
+};
+
+// The two aeroelastic modes (started from heave and from pitch) at mean speed U.
+std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const aero::DeckAerodynamics& deck,
+                                            double air_density, double mean_speed);
+
+struct FlutterPoint {
+    double speed = 0.0;      // [m/s]
+    double frequency = 0.0;  // [Hz]
+    int mode = -1;           // 0 started from heave, 1 from pitch
+    bool found = false;
+};
+
+FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density,
+                           double speed_min, double speed_max, int grid = 200);
+
+}  // namespace windloads::structure
+
+namespace windloads::structure {
+
+// Damping ratio of a free decay x(t) dominated by one mode: a least-squares line through the
+// logarithms of the successive extrema |x| (after skip seconds) gives the decay rate sigma,
+// and the extrema's spacing the frequency f: zeta = sigma / sqrt(sigma^2 + (2 pi f)^2).
+// Growing responses give negative damping.  Needs at least four extrema.
+struct DecayEstimate {
+    double damping = 0.0;
+    double frequency = 0.0;  // [Hz]
+    int extrema = 0;
+};
+DecayEstimate decay_damping(const std::vector<double>& t, const std::vector<double>& x, double skip);
+
+}  // namespace windloads::structure

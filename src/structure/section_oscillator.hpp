@@ -1,0 +1,39 @@
+// A deck section on springs: heave and pitch, per unit span, structurally uncoupled (elastic and
+// mass centres at the section's reference point), Scanlan's signs (h down, alpha nose-up):
+//
+//     m (h'' + 2 zeta_h w_h h' + w_h^2 h)         = L   (lift, positive down)
+//     I (a'' + 2 zeta_a w_a a' + w_a^2 (a - a_s)) = M   (moment, nose-up)
+//
+// integrated by Newmark-beta (average acceleration by default: unconditionally stable, no
+// numerical damping, so a computed aeroelastic damping is the physics').
+#pragma once
+
+namespace windloads::structure {
+
+struct SectionOscillator {
+    double mass = 1.0;           // m [kg/m]
+    double inertia = 1.0;        // I [kg m^2/m]
+    double heave_frequency = 0.1;  // f_h [Hz]
+    double pitch_frequency = 0.2;  // f_a [Hz]
+    double heave_damping = 0.005;  // zeta_h
+    double pitch_damping = 0.005;  // zeta_a
+};
+
+struct OscillatorState {
+    double h = 0.0, hdot = 0.0, hddot = 0.0;
+    double alpha = 0.0, alphadot = 0.0, alphaddot = 0.0;  // deviation from the static angle
+};
+
+struct NewmarkParameters {
+    double beta = 0.25;
+    double gamma = 0.5;
+};
+
+// The state at t + dt from the state at t and the loads at t + dt [N/m, N m/m].
+OscillatorState newmark_step(const SectionOscillator& s, const OscillatorState& x, double dt, double lift, double moment,
+                             const NewmarkParameters& p = {});
+
+// The accelerations consistent with the state and loads at one time (to start a run).
+OscillatorState with_accelerations(const SectionOscillator& s, OscillatorState x, double lift, double moment);
+
+}  // namespace windloads::structure

@@ -1,0 +1,123 @@
+// windloads-flutter: flutter speed of a section from a deck's indicial model (see --help).
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "cli/args.hpp"
+#include "config/deck_loader.hpp"
+#include "config/structure.hpp"
+#include "structure/flutter.hpp"
+
+using namespace windloads;
+
+namespace {
+
+const char* kUsage = R"(Usage: windloads-flutter --deck NAME|FILE --structure FILE [options]
+       windloads-flutter --decay CSV [--column NAME] [--skip S]
+
+Frequency domain: the deck's equivalent flutter derivatives (MODEL.md) in the equations of a
+section oscillator (config/structures/*.yaml); for each speed the two aeroelastic modes
+(frequency iteration, 4x4 eigenproblem); the flutter speed is the lowest speed at which a mode's
+damping crosses zero from above.
+
+Options:
+  --deck NAME|FILE      deck (config/decks/NAME.yaml or a file)
+  --structure FILE      section oscillator
+  --air-density RHO     [kg/m^3] (default 1.225)
+  --speed-min U         (default 5)      --speed-max U   (default 300)
+  --table N             also print the modes at N speeds over the range (default 12)
+  --csv FILE            write speed, frequency and damping of both modes on a fine grid
+  --decay CSV           instead: the damping ratio and frequency of a free decay, from a column
+                        of a windloads-solver CSV (default column alpha_1), after --skip seconds
+                        (default 20); prints 'damping=.. frequency=..'
+  --help                this text
+
+Notes: the derivatives come from indicial functions fitted over a band of k; outside it (very
+low speeds: high k) their extrapolation can give negative heave damping that no test measured.
+)";
+
+aero::DeckAerodynamics load_deck(const std::string& name) {
+    std::string path = name;
+    if (path.find('/') == std::string::npos && path.find(".yaml") == std::string::npos) {
+        path = std::string(WINDLOADS_CONFIG_DIR) + "/decks/" + name + ".yaml";
+    }
+    return config::load_deck_file(path);
+}
+
+int decay(const cli::Args& args) {
+    const std::string file = args.value("--decay");
+    const std::string column = args.value("--column", "alpha_1");
+    std::ifstream in(file);
+    if (!in) throw config::ConfigError(file + ": cannot open");
+    std::string line;
+    int index = -1, number = 0;
+    std::vector<double> t, x;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#') continue;
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        if (index < 0) {
+            for (std::size_t i = 0; i < cells.size(); ++i) {
+                if (cells[i] == column) index = static_cast<int>(i);
+            }
+            if (index < 0 || cells.empty() || cells[0] != "time") {
+                throw config::ConfigError(file + ":" + std::to_string(number) + ": no 'time' and '" + column + "' columns");
+            }
+            continue;
+        }
+        if (static_cast<int>(cells.size()) <= index) throw config::ConfigError(file + ":" + std::to_string(number) + ": short row");
+        t.push_back(std::stod(cells[0]));
+        x.push_back(std::stod(cells[static_cast<std::size_t>(index)]));
+    }
+    const auto e = structure::decay_damping(t, x, args.number("--skip", 20.0));
+    if (e.extrema < 4) throw config::ConfigError(file + ": fewer than 4 extrema after the skip: no decay to measure");
+    std::printf("damping=%.6f frequency=%.6f extrema=%d\n", e.damping, e.frequency, e.extrema);
+    return cli::kExitOk;
+}
+
+int run(int argc, char** argv) {
+    const cli::Args args(argc, argv, kUsage,
+                         {"--deck", "--structure", "--air-density", "--speed-min", "--speed-max", "--table", "--csv", "--decay",
+                          "--column", "--skip"},
+                         {});
+    if (args.has("--decay")) return decay(args);
+    const auto deck = load_deck(args.required("--deck"));
+    const auto st = config::load_structure_file(args.required("--structure"));
+    const double rho = args.number("--air-density", 1.225);
+    const double lo = args.number("--speed-min", 5.0), hi = args.number("--speed-max", 300.0);
+    if (!(lo > 0.0 && hi > lo && rho > 0.0)) throw cli::UsageError("need 0 < --speed-min < --speed-max and --air-density > 0");
+    const long rows = args.integer("--table", 12);
+    std::printf("%8s | %9s %9s | %9s %9s\n", "U [m/s]", "f1 [Hz]", "zeta1", "f2 [Hz]", "zeta2");
+    for (long i = 0; i < rows; ++i) {
+        const double U = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(std::max(1L, rows - 1));
+        const auto m = structure::aeroelastic_modes(st.section, deck, rho, U);
+        std::printf("%8.2f | %9.4f %9.5f | %9.4f %9.5f\n", U, m[0].frequency, m[0].damping, m[1].frequency, m[1].damping);
+    }
+    if (args.has("--csv")) {
+        std::ofstream out(args.value("--csv"));
+        out << "speed,frequency_1,damping_1,frequency_2,damping_2\n";
+        for (int i = 0; i <= 400; ++i) {
+            const double U = lo + (hi - lo) * i / 400.0;
+            const auto m = structure::aeroelastic_modes(st.section, deck, rho, U);
+            out << U << ',' << m[0].frequency << ',' << m[0].damping << ',' << m[1].frequency << ',' << m[1].damping << '\n';
+        }
+    }
+    const auto f = structure::flutter_speed(st.section, deck, rho, lo, hi);
+    if (!f.found) {
+        std::printf("no flutter between %.1f and %.1f m/s\n", lo, hi);
+        return cli::kExitOk;
+    }
+    std::printf("flutter: U = %.3f m/s, f = %.4f Hz, K = %.4f (mode started from %s)\n", f.speed, f.frequency,
+                deck.width * 2.0 * 3.14159265358979323846 * f.frequency / f.speed, f.mode == 0 ? "heave" : "pitch");
+    std::printf("flutter_speed=%.6f\n", f.speed);
+    return cli::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return cli::run_main("windloads-flutter", [&] { return run(argc, argv); });
+}

@@ -1,0 +1,156 @@
+// windloads-solver: an example structural solver coupled to the section nodes (see --help).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "cli/args.hpp"
+#include "config/span.hpp"
+#include "config/structure.hpp"
+#include "structure/coupling.hpp"
+#include "windloads/client.hpp"
+
+using namespace windloads;
+
+namespace {
+
+const char* kUsage = R"(Usage: windloads-solver --span FILE --structure FILE [options]
+
+An example structural solver: every section of the span on springs (heave and pitch, per unit
+span, config/structures/*.yaml), integrated by Newmark's average acceleration and coupled to the
+wind loads of the section nodes over DDS (the windloads client library), or in-process.
+
+Coupling:
+  explicit   one exchange per step, the loads one step late (the thesis' coupling)
+  implicit   trials until the change in motion is below --tolerance, Aitken relaxation, then a
+             commit: the sections advance with the converged motion
+
+Options:
+  --span FILE            sections (ids, decks, U, static angles) and time step
+  --structure FILE       the section oscillator
+  --coupling MODE        explicit or implicit (default implicit)
+  --tolerance X          implicit: relative change in motion (default 1e-8)
+  --steps N              (default: the span's)
+  --initial-pitch RAD    initial rotation of every section (default 0.01)
+  --initial-heave M      initial vertical displacement (default 0)
+  --in-process           compute the loads in this process instead of asking the section nodes
+  --out FILE             CSV of every step: time, iterations, then h, alpha, lift, moment per section
+  --timeout S            how long to wait for the sections (default 30)
+  --domain N, --dds-config FILE   as for every node
+  --help                 this text
+
+Prints a summary: steps, iterations per step (mean, max), wall time.
+Exit status: 0, 1 failure (e.g. no convergence), 2 bad input, 3 a section did not answer.
+)";
+
+// The section nodes, through the client library.
+class NetworkLoads : public structure::LoadProvider {
+public:
+    NetworkLoads(std::vector<int> ids, ClientOptions o) : client_(std::move(ids), o) {}
+    Client& client() { return client_; }
+    std::vector<structure::SectionForce> exchange(long long step, int iteration, double time,
+                                                  const std::vector<structure::SectionKinematics>& motion) override {
+        std::vector<SectionMotion> m;
+        for (const auto& k : motion) m.push_back({k.h, k.hdot, k.alpha, k.alphadot});
+        std::vector<structure::SectionForce> out;
+        for (const auto& l : client_.exchange(step, iteration, time, m)) {
+            if (!l.valid()) throw std::runtime_error("a section flagged its load invalid at step " + std::to_string(step));
+            out.push_back({l.lift, l.moment});
+        }
+        return out;
+    }
+    void commit(long long step) override { client_.commit(step); }
+
+private:
+    Client client_;
+};
+
+int run(int argc, char** argv) {
+    const cli::Args args(argc, argv, kUsage,
+                         {"--span", "--structure", "--coupling", "--tolerance", "--steps", "--initial-pitch", "--initial-heave",
+                          "--out", "--timeout", "--domain", "--dds-config"},
+                         {"--in-process"});
+    const auto span = config::load_span_file(args.required("--span"));
+    const auto structure = config::load_structure_file(args.required("--structure"));
+    structure::CouplingSettings settings;
+    const std::string mode = args.value("--coupling", "implicit");
+    if (mode == "explicit") settings.scheme = structure::Coupling::explicit_staggered;
+    else if (mode != "implicit") throw cli::UsageError("--coupling: expected explicit or implicit");
+    settings.tolerance = args.number("--tolerance", 1e-8);
+    settings.steps = args.integer("--steps", span.steps);
+    settings.time_step = span.time_step;
+    if (!(settings.tolerance > 0.0) || settings.steps < 1) throw cli::UsageError("--tolerance > 0 and --steps >= 1 needed");
+
+    std::vector<structure::SectionOscillator> oscillators;
+    std::vector<double> static_angles;
+    std::vector<structure::OscillatorState> initial;
+    std::vector<int> ids;
+    std::vector<aero::SectionParameters> params;
+    for (const auto& s : span.sections) {
+        oscillators.push_back(structure.section);
+        static_angles.push_back(s.static_angle);
+        structure::OscillatorState x;
+        x.alpha = args.number("--initial-pitch", 0.01);
+        x.h = args.number("--initial-heave", 0.0);
+        initial.push_back(x);
+        ids.push_back(s.id);
+        params.push_back(config::section_parameters(span, s));
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<structure::StepRecord> history;
+    if (args.has("--in-process")) {
+        structure::InProcessLoads loads(params);
+        history = structure::run_coupled(oscillators, static_angles, initial, loads, settings);
+    } else {
+        ClientOptions o;
+        o.domain = static_cast<int>(args.integer("--domain", span.domain_id));
+        o.dds_config = args.value("--dds-config");
+        o.motion_topic = span.topics.motion;
+        o.load_topic = span.topics.load;
+        o.heartbeat_topic = span.topics.heartbeat;
+        o.timeout = args.number("--timeout", 30.0);
+        NetworkLoads loads(ids, o);
+        try {
+            loads.client().wait_for_sections(o.timeout);
+            history = structure::run_coupled(oscillators, static_angles, initial, loads, settings);
+        } catch (const ClientTimeout& e) {
+            std::fprintf(stderr, "windloads-solver: %s\n", e.what());
+            return cli::kExitPeerTimeout;
+        }
+        loads.client().finish();
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    if (args.has("--out")) {
+        std::ofstream out(args.value("--out"));
+        out.precision(17);
+        out << "# windloads-solver: h [m, down], alpha [rad, nose-up, from the static angle], lift [N/m, down], moment [N m/m]\n";
+        out << "time,iterations";
+        for (int id : ids) out << ",h_" << id << ",alpha_" << id << ",lift_" << id << ",moment_" << id;
+        out << '\n';
+        for (const auto& r : history) {
+            out << r.time << ',' << r.iterations;
+            for (std::size_t i = 0; i < ids.size(); ++i) {
+                out << ',' << r.state[i].h << ',' << r.state[i].alpha << ',' << r.force[i].lift << ',' << r.force[i].moment;
+            }
+            out << '\n';
+        }
+    }
+    double mean = 0.0;
+    int most = 0;
+    for (const auto& r : history) {
+        mean += r.iterations;
+        most = std::max(most, r.iterations);
+    }
+    mean /= static_cast<double>(history.size());
+    std::printf("windloads-solver: %zu steps, %s coupling, %.2f exchanges per step (max %d), %.2f s\n", history.size(),
+                mode.c_str(), mean, most, seconds);
+    return cli::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return cli::run_main("windloads-solver", [&] { return run(argc, argv); });
+}

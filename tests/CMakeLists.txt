@@ -13,18 +13,21 @@ add_executable(windloads-unit-tests
   unit/test_indicial_fit.cpp
   unit/test_flutter_csv.cpp
   unit/test_wind_field.cpp
-  unit/test_wind_config.cpp)
-target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_config windloads_fit windloads_wind GTest::gtest_main)
+  unit/test_wind_config.cpp
+  unit/test_coupling.cpp)
+target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_config windloads_fit windloads_wind windloads_structure GTest::gtest_main)
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp
-  integration/test_fit_tool.cpp)
-target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds GTest::gtest_main)
+  integration/test_fit_tool.cpp integration/test_coupling_network.cpp)
+target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds windloads_client windloads_structure
+  GTest::gtest_main)
 target_compile_definitions(windloads-integration-tests PRIVATE
   WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WINDLOADS_BIN_DIR="$<TARGET_FILE_DIR:windloads-section>")
 add_dependencies(windloads-integration-tests windloads-section windloads-motion windloads-record
-                 windloads-validate windloads-bench windloads-fit windloads-gust)
+                 windloads-validate windloads-bench windloads-fit windloads-gust
+                 windloads-solver windloads-flutter windloads-client-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)

@@ -1,0 +1,187 @@
+// A structural solver coupled to real section processes over DDS: implicit coupling, rollback,
+// a section killed and restarted from its checkpoint, flutter onset, the C client example.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <fstream>
+
+#include "config/deck_loader.hpp"
+#include "config/span.hpp"
+#include "config/structure.hpp"
+#include "process.hpp"
+#include "structure/flutter.hpp"
+#include "windloads/client.hpp"
+
+namespace fs = std::filesystem;
+using namespace windloads;
+using test_support::Process;
+
+namespace {
+const std::string kBin = WINDLOADS_BIN_DIR;
+const std::string kConfig = WINDLOADS_CONFIG_DIR;
+const std::string kStructure = kConfig + "/structures/tsurumi_section.yaml";
+
+struct CoupledRun {
+    fs::path dir;
+    fs::path span;
+    int domain;
+    CoupledRun(const std::string& name, int domain_id, const std::vector<std::pair<std::string, double>>& sections, long steps)
+        : domain(domain_id) {
+        dir = fs::temp_directory_path() / ("windloads_cpl_" + name + "_" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        span = dir / "span.yaml";
+        std::ofstream out(span);
+        out << "name: " << name << "\ndds: {domain_id: " << domain_id << "}\ntime_step: 0.01\nsteps: " << steps
+            << "\nmotion: {kind: harmonic, amplitude: 0, frequency_hz: 1}\nsections:\n";
+        int id = 0;
+        for (const auto& [deck, U] : sections) {
+            ++id;
+            out << "  - {id: " << id << ", y: " << 50 * id << ", deck: " << kConfig << "/decks/" << deck
+                << ".yaml, influence_length: 1, mean_wind_speed: " << U << "}\n";
+        }
+    }
+    ~CoupledRun() { fs::remove_all(dir); }
+    std::vector<std::string> section(int id, std::vector<std::string> more = {}) const {
+        std::vector<std::string> a{kBin + "/windloads-section", "--span", span.string(), "--section", std::to_string(id),
+                                   "--dds-config", kConfig + "/dds/loopback.xml"};
+        a.insert(a.end(), more.begin(), more.end());
+        return a;
+    }
+    std::vector<std::string> solver(const std::string& out, std::vector<std::string> more = {}) const {
+        std::vector<std::string> a{kBin + "/windloads-solver", "--span", span.string(), "--structure", kStructure,
+                                   "--out", (dir / out).string(), "--dds-config", kConfig + "/dds/loopback.xml"};
+        a.insert(a.end(), more.begin(), more.end());
+        return a;
+    }
+    std::string log(const std::string& n) const { return (dir / (n + ".log")).string(); }
+    std::string text(const std::string& n) const { return test_support::read_text((dir / n).string()); }
+};
+
+// The committed step stored in a checkpoint file (magic, version, fingerprint, then the step).
+long long checkpoint_step(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char bytes[24];
+    if (!in.read(bytes, 24)) return -2;
+    long long step = 0;
+    std::memcpy(&step, bytes + 16, sizeof step);
+    return step;
+}
+}  // namespace
+
+TEST(CouplingNetwork, ImplicitCouplingOverDdsEqualsTheInProcessRunBitForBit) {
+    CoupledRun r("implicit", 51, {{"tsurumi", 150.0}, {"akashi", 40.0}}, 600);
+    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+    Process net(r.solver("net.csv"), r.log("net"));
+    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
+    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
+    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
+    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    EXPECT_NE(net.log().find("implicit coupling"), std::string::npos);
+    for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();  // the client said finished
+}
+
+TEST(CouplingNetwork, TrialCommitAndRollbackAreBitIdenticalToTheModel) {
+    CoupledRun r("rollback", 52, {{"akashi", 35.0}}, 10);
+    Process section(r.section(1), r.log("s1"));
+    ClientOptions o;
+    o.domain = r.domain;
+    o.dds_config = kConfig + "/dds/loopback.xml";
+    Client client({1}, o);
+    client.wait_for_sections(60);
+    const auto span = config::load_span_file(r.span.string());
+    const aero::SectionModel model(config::section_parameters(span, span.sections[0]));
+    auto state = model.initial_state();
+    auto motion = [](int n, int i) {
+        return SectionMotion{0.01 * std::sin(0.1 * n), 0.02 * std::cos(0.1 * n) + 1e-3 * i, 0.01 * std::sin(0.07 * n) + 1e-4 * i,
+                             0.001 * i};
+    };
+    std::vector<double> first;
+    for (int n = 0; n < 40; ++n) {
+        for (int i = 1; i <= 3; ++i) {
+            const auto trial = client.exchange(n, i, 0.01 * n, {motion(n, i)});
+            const auto m = motion(n, i);
+            const auto expected = model.trial(state, {0.01 * n, m.h, m.hdot, m.alpha, m.alphadot, 0.0, 0.0});
+            ASSERT_EQ(trial[0].lift, expected.total.lift) << "step " << n << " trial " << i;
+            ASSERT_EQ(trial[0].moment, expected.total.moment);
+        }
+        const auto committed = client.commit(n);
+        const auto m = motion(n, 3);
+        const auto expected = model.step(state, {0.01 * n, m.h, m.hdot, m.alpha, m.alphadot, 0.0, 0.0});
+        ASSERT_EQ(committed[0].lift, expected.total.lift) << "commit " << n;  // the last trial's, exactly
+        if (n >= 20) first.push_back(committed[0].lift);
+    }
+    client.rollback(19);
+    for (int n = 20; n < 40; ++n) {
+        for (int i = 1; i <= 3; ++i) client.exchange(n, i, 0.01 * n, {motion(n, i)});
+        ASSERT_EQ(client.commit(n)[0].lift, first[static_cast<std::size_t>(n - 20)]) << "replayed step " << n;
+    }
+    EXPECT_THROW(client.commit(40), std::runtime_error);  // no trial of step 40
+    client.finish();
+    EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
+}
+
+TEST(CouplingNetwork, SectionKilledAndRestartedFromItsCheckpointChangesNothing) {
+    CoupledRun r("restart", 53, {{"tsurumi", 150.0}}, 1500);
+    const std::string checkpoint = (r.dir / "section1.ckpt").string();
+    auto first = std::make_unique<Process>(r.section(1, {"--checkpoint", checkpoint, "--resume"}), r.log("s1a"));
+    Process solver(r.solver("net.csv", {"--timeout", "60"}), r.log("solver"));
+    ASSERT_TRUE(test_support::eventually([&] { return fs::exists(checkpoint) && checkpoint_step(checkpoint) >= 400; }, 120))
+        << solver.log();
+    first->signal(SIGKILL);
+    ASSERT_TRUE(first->wait(30).has_value());
+    first.reset();
+    Process second(r.section(1, {"--checkpoint", checkpoint, "--resume"}), r.log("s1b"));
+    ASSERT_TRUE(Process::exited_with(solver.wait(240), 0)) << solver.log();
+    EXPECT_NE(second.log().find("resumed from"), std::string::npos) << second.log();
+    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
+    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
+    EXPECT_EQ(r.text("net.csv"), r.text("local.csv")) << "the load history differs from an uninterrupted run's";
+    EXPECT_TRUE(Process::exited_with(second.wait(30), 0)) << second.log();
+}
+
+TEST(CouplingNetwork, FlutterOnsetOverDdsWithinTwoPercentOfTheFrequencyDomain) {
+    const auto deck = config::load_deck_file(kConfig + "/decks/tsurumi.yaml");
+    const auto structure = config::load_structure_file(kStructure);
+    const auto fd = structure::flutter_speed(structure.section, deck, 1.225, 50.0, 300.0);
+    ASSERT_TRUE(fd.found);
+    std::vector<double> speeds{0.97 * fd.speed, 1.03 * fd.speed}, damping;
+    int domain = 54;
+    for (double U : speeds) {
+        CoupledRun r("flutter" + std::to_string(domain), domain, {{"tsurumi", U}}, 7000);
+        ++domain;
+        Process section(r.section(1), r.log("s1"));
+        Process solver(r.solver("net.csv"), r.log("solver"));
+        ASSERT_TRUE(Process::exited_with(solver.wait(300), 0)) << solver.log();
+        std::ifstream in(r.dir / "net.csv");
+        std::string line;
+        std::vector<double> t, a;
+        while (std::getline(in, line)) {
+            if (line.empty() || line[0] == '#' || line[0] == 't') continue;
+            std::stringstream ss(line);
+            std::vector<double> v;
+            for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+            t.push_back(v[0]);
+            a.push_back(v[3]);  // time, iterations, h_1, alpha_1
+        }
+        const auto e = structure::decay_damping(t, a, 20.0);
+        ASSERT_GE(e.extrema, 20);
+        damping.push_back(e.damping);
+    }
+    ASSERT_GT(damping[0], 0.0);
+    ASSERT_LT(damping[1], 0.0);
+    const double onset = speeds[0] + (speeds[1] - speeds[0]) * damping[0] / (damping[0] - damping[1]);
+    EXPECT_NEAR(onset / fd.speed, 1.0, 0.02) << "time domain " << onset << " m/s, frequency domain " << fd.speed;
+}
+
+TEST(CouplingNetwork, MinimalCClientRuns) {
+    CoupledRun r("cexample", 56, {{"akashi", 30.0}}, 10);
+    Process section(r.section(1), r.log("s1"));
+    Process example({kBin + "/windloads-client-example", "56"}, r.log("example"));
+    EXPECT_TRUE(Process::exited_with(example.wait(120), 0)) << example.log();
+    EXPECT_NE(example.log().find("final rotation"), std::string::npos) << example.log();
+    EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
+}

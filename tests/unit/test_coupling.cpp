@@ -1,0 +1,136 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "aero/state_codec.hpp"
+#include "config/structure.hpp"
+#include "structure/coupling.hpp"
+#include "structure/flutter.hpp"
+#include "test_support.hpp"
+
+using namespace windloads;
+
+namespace {
+structure::SectionOscillator tsurumi_like() {
+    return config::load_structure_file(WINDLOADS_CONFIG_DIR "/structures/tsurumi_section.yaml").section;
+}
+
+std::vector<structure::StepRecord> simulate(double U, double dt, double seconds, structure::Coupling scheme) {
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("tsurumi");
+    p.mean_wind_speed = U;
+    structure::InProcessLoads loads({p});
+    structure::CouplingSettings s;
+    s.scheme = scheme;
+    s.time_step = dt;
+    s.steps = static_cast<long long>(std::llround(seconds / dt));
+    structure::OscillatorState x;
+    x.alpha = 0.01;
+    return structure::run_coupled({tsurumi_like()}, {0.0}, {x}, loads, s);
+}
+
+double late_amplitude(const std::vector<structure::StepRecord>& h, double after) {
+    double a = 0.0;
+    for (const auto& r : h) {
+        if (r.time > after) a = std::max(a, std::abs(r.state[0].alpha));
+    }
+    return a;
+}
+
+structure::DecayEstimate pitch_decay(const std::vector<structure::StepRecord>& h) {
+    std::vector<double> t, a;
+    for (const auto& r : h) {
+        t.push_back(r.time);
+        a.push_back(r.state[0].alpha);
+    }
+    return structure::decay_damping(t, a, 20.0);
+}
+}  // namespace
+
+TEST(Newmark, FreeOscillatorKeepsItsEnergyAndPeriod) {
+    structure::SectionOscillator s;
+    s.mass = 2.0;
+    s.heave_frequency = 0.5;
+    s.heave_damping = 0.0;
+    s.pitch_damping = 0.0;
+    structure::OscillatorState x;
+    x.h = 1.0;
+    x = structure::with_accelerations(s, x, 0.0, 0.0);
+    const double dt = 0.01, w = 2.0 * 3.14159265358979 * 0.5;
+    double t = 0.0;
+    for (int n = 0; n < 400; ++n) {  // two periods
+        x = structure::newmark_step(s, x, dt, 0.0, 0.0);
+        t += dt;
+    }
+    // average acceleration: no amplitude error; period error (w dt)^2 / 12
+    EXPECT_NEAR(std::hypot(x.h, x.hdot / w), 1.0, 1e-12);
+    EXPECT_NEAR(x.h, std::cos(w * t * (1.0 - w * w * dt * dt / 12.0)), 2e-5);
+}
+
+TEST(Coupling, ImplicitConvergesInFewIterationsWhereExplicitDrifts) {
+    // 150 m/s, 94% of the flutter speed, time step 0.05 s: the explicit coupling (loads one step
+    // late) adds damping that is not there; the implicit one reproduces its own fine-step answer.
+    const auto reference = simulate(150.0, 0.01, 60.0, structure::Coupling::implicit_aitken);
+    const auto implicit = simulate(150.0, 0.05, 60.0, structure::Coupling::implicit_aitken);
+    const auto explicit_run = simulate(150.0, 0.05, 60.0, structure::Coupling::explicit_staggered);
+    int most = 0;
+    double mean = 0.0;
+    for (const auto& r : implicit) {
+        most = std::max(most, r.iterations);
+        mean += r.iterations;
+    }
+    mean /= static_cast<double>(implicit.size());
+    EXPECT_LE(most, 10);
+    EXPECT_LE(mean, 6.0);
+    const double ref = late_amplitude(reference, 50.0);
+    EXPECT_NEAR(late_amplitude(implicit, 50.0) / ref, 1.0, 0.05);
+    EXPECT_LT(late_amplitude(explicit_run, 50.0), 0.1 * ref) << "the explicit coupling should have drifted";
+}
+
+TEST(Flutter, TimeDomainOnsetMatchesTheFrequencyDomainFlutterSpeed) {
+    const auto deck = test_support::shipped_deck("tsurumi");
+    const auto s = tsurumi_like();
+    const auto fd = structure::flutter_speed(s, deck, 1.225, 50.0, 300.0);
+    ASSERT_TRUE(fd.found);
+    EXPECT_EQ(fd.mode, 1);  // torsional flutter
+    // Time domain at 3% below and above: damping from the free decay, zero crossing by
+    // linear interpolation, within 2% of the frequency-domain speed.
+    const double below = 0.97 * fd.speed, above = 1.03 * fd.speed;
+    const auto d_below = pitch_decay(simulate(below, 0.01, 80.0, structure::Coupling::implicit_aitken));
+    const auto d_above = pitch_decay(simulate(above, 0.01, 80.0, structure::Coupling::implicit_aitken));
+    ASSERT_GT(d_below.damping, 0.0);
+    ASSERT_LT(d_above.damping, 0.0);
+    const double onset = below + (above - below) * d_below.damping / (d_below.damping - d_above.damping);
+    EXPECT_NEAR(onset / fd.speed, 1.0, 0.02);
+    EXPECT_NEAR(d_below.frequency / fd.frequency, 1.0, 0.05);
+    // and the modal damping itself, at one speed
+    const auto modes = structure::aeroelastic_modes(s, deck, 1.225, below);
+    EXPECT_NEAR(d_below.damping, modes[1].damping, 0.1 * modes[1].damping);
+}
+
+TEST(Checkpoint, StateRoundTripsExactlyAndRefusesAForeignOne) {
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("akashi");
+    p.mean_wind_speed = 30.0;
+    const aero::SectionModel model(p);
+    auto state = model.initial_state();
+    for (int n = 0; n < 100; ++n) {
+        aero::SectionInput in;
+        in.time = 0.01 * n;
+        in.alpha = 0.01 * std::sin(0.3 * n);
+        in.w = std::cos(0.2 * n);
+        model.step(state, in);
+    }
+    const auto print = aero::state_fingerprint(p);
+    const auto bytes = aero::encode_state(state, print, 99);
+    std::int64_t step = 0;
+    const auto back = aero::decode_state(bytes, print, step);
+    EXPECT_EQ(step, 99);
+    EXPECT_TRUE(test_support::same_bits(back, state));
+    auto other = p;
+    other.mean_wind_speed = 31.0;
+    EXPECT_THROW(aero::decode_state(bytes, aero::state_fingerprint(other), step), aero::CheckpointError);
+    auto cut = bytes;
+    cut.pop_back();
+    EXPECT_THROW(aero::decode_state(cut, print, step), aero::CheckpointError);
+}

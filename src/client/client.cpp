@@ -60,21 +60,21 @@ struct Client::Impl {
         const double start = now();
         double last_send = start;
         std::vector<windloads_Load> loads;
-        while (replies.size() < sections.size()) {
+        while (replies.size() < samples.size()) {
             loads.clear();
             load_reader.take(loads);
             for (const auto& l : loads) {
                 if (l.step == step && l.iteration == iteration) replies[l.section_id] = l;
             }
-            if (replies.size() >= sections.size()) break;
+            if (replies.size() >= samples.size()) break;
             const double t = now();
             if (t - start > options.timeout) {
                 std::vector<int> silent;
                 std::string names;
-                for (int id : sections) {
-                    if (!replies.count(id)) {
-                        silent.push_back(id);
-                        names += (names.empty() ? "" : ", ") + std::to_string(id);
+                for (const auto& smp : samples) {
+                    if (!replies.count(smp.section_id)) {
+                        silent.push_back(smp.section_id);
+                        names += (names.empty() ? "" : ", ") + std::to_string(smp.section_id);
                     }
                 }
                 throw ClientTimeout("step " + std::to_string(step) + " iteration " + std::to_string(iteration) +
@@ -93,7 +93,7 @@ struct Client::Impl {
             waitset.wait(DDS_MSECS(100));
         }
         std::vector<windloads_Load> ordered;
-        for (int id : sections) ordered.push_back(replies[id]);
+        for (const auto& smp : samples) ordered.push_back(replies[smp.section_id]);
         return ordered;
     }
 
@@ -114,6 +114,7 @@ struct Client::Impl {
     dds::WaitSet waitset;
     dds::ReadCondition load_ready, heartbeat_ready;
     long long last_committed = -1;
+    std::vector<windloads_Motion> last_trial;  // per section, to resend to a node that lost it
     double last_beat = 0.0;
     bool finished = false;
 };
@@ -172,6 +173,7 @@ std::vector<SectionLoad> Client::exchange(long long step, int iteration, double 
     std::vector<SectionLoad> out;
     for (const auto& l : m.round_trip(samples)) out.push_back(Impl::to_load(l));
     if (iteration == 0) m.last_committed = step;
+    else m.last_trial = samples;
     return out;
 }
 
@@ -179,14 +181,22 @@ std::vector<SectionLoad> Client::commit(long long step) {
     auto& m = *impl_;
     std::vector<windloads_Motion> samples;
     for (int id : m.sections) samples.push_back({id, step, windloads_MOTION_COMMIT, 0.0, 0.0, 0.0, 0.0, 0.0});
-    std::vector<SectionLoad> out;
-    for (const auto& l : m.round_trip(samples)) {
-        if (l.status & windloads_LOAD_REJECTED) {
-            throw std::runtime_error("section " + std::to_string(l.section_id) + " has no trial of step " + std::to_string(step) +
+    auto replies = m.round_trip(samples);
+    // A section restarted from its checkpoint has lost the trial: send it again, then commit.
+    for (std::size_t i = 0; i < replies.size(); ++i) {
+        if (!(replies[i].status & windloads_LOAD_REJECTED)) continue;
+        if (i >= m.last_trial.size() || m.last_trial[i].step != step) {
+            throw std::runtime_error("section " + std::to_string(m.sections[i]) + " has no trial of step " + std::to_string(step) +
                                      " to commit");
         }
-        out.push_back(Impl::to_load(l));
+        m.round_trip({m.last_trial[i]});
+        replies[i] = m.round_trip({samples[i]}).front();
+        if (replies[i].status & windloads_LOAD_REJECTED) {
+            throw std::runtime_error("section " + std::to_string(m.sections[i]) + " rejected the commit of step " + std::to_string(step));
+        }
     }
+    std::vector<SectionLoad> out;
+    for (const auto& l : replies) out.push_back(Impl::to_load(l));
     m.last_committed = step;
     return out;
 }

@@ -1,6 +1,7 @@
 #include "nodes/section_service.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "aero/state_codec.hpp"
@@ -57,9 +58,9 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
     }
     if (m.iteration == windloads_MOTION_COMMIT) {
         if (!trial_ || trial_->step != m.step) {
-            if (m.step == last_step_) {  // a commit sent again: already done
+            if (m.step == last_step_ && last_commit_ && last_commit_->step == m.step) {  // sent again: done already
                 ++counters_.rejected_duplicate;
-                return std::nullopt;
+                return last_commit_;
             }
             return rejected(m);
         }
@@ -69,7 +70,8 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
         last_step_ = m.step;
         trial_.reset();
         remember_commit();
-        return reply(m, loads, 0, compute);
+        last_commit_ = reply(m, loads, 0, compute);
+        return last_commit_;
     }
     if (m.iteration < 0) return rejected(m);
 
@@ -98,15 +100,46 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
     return reply(m, loads, extra, compute);
 }
 
-std::vector<std::uint8_t> SectionService::checkpoint() const { return aero::encode_state(state_, fingerprint_, last_step_); }
+// Checkpoint: [u64 length][the state, aero/state_codec][u8 has last commit][its Load sample].
+std::vector<std::uint8_t> SectionService::checkpoint() const {
+    const auto state = aero::encode_state(state_, fingerprint_, last_step_);
+    std::vector<std::uint8_t> out;
+    auto append = [&out](const void* p, std::size_t n) {
+        const std::size_t at = out.size();
+        out.resize(at + n);
+        std::memcpy(out.data() + at, p, n);
+    };
+    const std::uint64_t n = state.size();
+    const std::uint8_t has_commit = last_commit_ ? 1 : 0;
+    append(&n, sizeof n);
+    append(state.data(), state.size());
+    append(&has_commit, 1);
+    if (last_commit_) append(&*last_commit_, sizeof(windloads_Load));
+    return out;
+}
 
 void SectionService::restore(const std::vector<std::uint8_t>& bytes) {
+    std::uint64_t n = 0;
+    if (bytes.size() < sizeof n) throw aero::CheckpointError("checkpoint truncated");
+    std::memcpy(&n, bytes.data(), sizeof n);
+    if (bytes.size() < sizeof n + n + 1) throw aero::CheckpointError("checkpoint truncated");
+    const std::vector<std::uint8_t> state(bytes.begin() + sizeof n, bytes.begin() + static_cast<std::ptrdiff_t>(sizeof n + n));
     std::int64_t step = -1;
-    state_ = aero::decode_state(bytes, fingerprint_, step);
+    state_ = aero::decode_state(state, fingerprint_, step);
     last_step_ = step;
     trial_.reset();
     committed_.clear();
     committed_.emplace_back(last_step_, state_);
+    last_commit_.reset();
+    const std::size_t at = sizeof n + n;
+    if (bytes[at] == 1) {
+        if (bytes.size() != at + 1 + sizeof(windloads_Load)) throw aero::CheckpointError("checkpoint truncated");
+        windloads_Load l;
+        std::memcpy(&l, bytes.data() + at + 1, sizeof l);
+        last_commit_ = l;
+    } else if (bytes.size() != at + 1) {
+        throw aero::CheckpointError("checkpoint has trailing bytes");
+    }
 }
 
 }  // namespace windloads::nodes

@@ -4,7 +4,9 @@
 //   MOTION_EXPLICIT (0)   compute the step's load from the committed state and commit it
 //   trial (>= 1)          the load from the committed state; the state stays; the input is kept
 //   MOTION_COMMIT (-1)    commit the step with its last trial's input: the committed load is the
-//                         last trial's, bit for bit
+//                         last trial's, bit for bit; the same commit again gets the same answer
+//                         (a client resends to a restarted node), a commit without its trial is
+//                         rejected (the client then resends the trial first)
 //   MOTION_ROLLBACK (-2)  return to the state committed after `step` (kept for the last 256 steps)
 //
 // A step is the one after the last committed one; a non-finite input or a rejected command does
@@ -52,6 +54,7 @@ private:
         aero::SectionInput input;
     };
     std::optional<Trial> trial_;
+    std::optional<windloads_Load> last_commit_;  // re-sent when a commit comes again (kept in checkpoints)
     std::deque<std::pair<long long, aero::SectionState>> committed_;  // for rollbacks
     windloads_Heartbeat counters_{};
 };

@@ -53,22 +53,28 @@ std::uint64_t state_fingerprint(const SectionParameters& p) {
     return h;
 }
 
+// Every plain field of the state, in file order: one list for writing and reading.
+template <typename State, typename F>
+void plain_fields(State& s, F&& f) {
+    f(s.started);
+    f(s.steps);
+    f(s.time);
+    f(s.memory);
+    f(s.last_step);
+    f(s.weights_step);
+    f(s.weights_previous_step);
+    f(s.weights);
+    f(s.history.newest);
+    f(s.history.stored);
+}
+
 std::vector<std::uint8_t> encode_state(const SectionState& s, std::uint64_t fingerprint, std::int64_t step) {
     Writer w;
     w.put(kMagic);
     w.put(kVersion);
     w.put(fingerprint);
     w.put(step);
-    w.put(s.started);
-    w.put(s.steps);
-    w.put(s.time);
-    w.put(s.memory);
-    w.put(s.last_step);
-    w.put(s.weights_step);
-    w.put(s.weights_previous_step);
-    w.put(s.weights);
-    w.put(s.history.newest);
-    w.put(s.history.stored);
+    plain_fields(s, [&](const auto& v) { w.put(v); });
     w.put(static_cast<std::uint64_t>(s.history.samples.size()));
     for (double x : s.history.samples) w.put(x);
     return w.out;
@@ -86,16 +92,7 @@ SectionState decode_state(const std::vector<std::uint8_t>& bytes, std::uint64_t 
     if (print != fingerprint) throw CheckpointError("the checkpoint belongs to another section or model");
     SectionState s;
     r.get(step);
-    r.get(s.started);
-    r.get(s.steps);
-    r.get(s.time);
-    r.get(s.memory);
-    r.get(s.last_step);
-    r.get(s.weights_step);
-    r.get(s.weights_previous_step);
-    r.get(s.weights);
-    r.get(s.history.newest);
-    r.get(s.history.stored);
+    plain_fields(s, [&](auto& v) { r.get(v); });
     std::uint64_t n = 0;
     r.get(n);
     if (n > bytes.size()) throw CheckpointError("checkpoint history size out of range");

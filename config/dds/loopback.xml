@@ -18,5 +18,13 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- A dropped packet of a reliable topic waits for the writer's next heartbeat: at the
+           default 100 ms a 1 kHz loop would stall for 100 ms; 5 ms bounds the stall. -->
+      <HeartbeatInterval min="2ms" minsched="5ms">5ms</HeartbeatInterval>
+      <NackDelay>1ms</NackDelay>
+      <!-- Bigger receive buffers drop fewer packets in bursts (up to the kernel's rmem_max). -->
+      <SocketReceiveBufferSize min="default" max="4MB"/>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -13,7 +13,7 @@ Qos reliable_volatile() {
 
 Qos motion_qos() {
     Qos q = reliable_volatile();
-    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 64);
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 256);
     return q;
 }
 

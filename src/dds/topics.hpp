@@ -7,8 +7,9 @@
 namespace windloads::dds {
 
 // Motion: reliable (a lost step would stall a lock-step loop or skip a structural step), volatile
-// (a late joiner must not replay old steps into a running model), keep-last 64 per section: a
-// fixed-rate source may run a few samples ahead of a busy section without loss.
+// (a late joiner must not replay old steps into a running model), keep-last 256 per section: a
+// 1 kHz source may run a quarter second ahead of a stalled section without loss; beyond that the
+// oldest steps go and the section flags the gap (a rig needs the newest motion, not the backlog).
 Qos motion_qos();
 // Gust: reliable, volatile, keep-last 4096 per section: the generator runs ahead of the motion
 // and its samples wait in the section's buffer.

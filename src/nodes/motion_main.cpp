@@ -24,7 +24,11 @@ Pacing:
   lock_step   step n+1 goes out only when every section's valid load for step n has arrived;
               a section silent for longer than the span's motion.timeout_s ends the run with a
               message naming it (exit 3).
-  fixed_rate  one step every 1/rate_hz seconds of wall clock, loads collected as they come.
+  fixed_rate  real time: one step every 1/rate_hz seconds of wall clock, never waiting for a
+              section; a load that comes after the next tick is late, a tick not answered by
+              every section before the next one is missed. Counted in the heartbeat; a summary
+              with the latency histogram is printed (and written with --latency-report) at exit.
+              No allocation, logging or file I/O between the ticks.
 
 Before the first step it waits (up to max(timeout, 5 s)) for every section's heartbeat, and for
 the recorder's with --wait-recorder, and names the ones that never appeared.
@@ -36,7 +40,11 @@ Options:
   --rate HZ              fixed_rate step rate (default: the span's motion.rate_hz)
   --wait-recorder        wait for a recorder before starting
   --inject-nan STEP      fault test: at STEP, send every section a NaN sample before the real one
-  --latency-csv FILE     write the round trip of every lock-step step [s] to FILE
+  --latency-csv FILE     write the round trip of every step [s] to FILE
+  --latency-report FILE  fixed rate: write the summary (counts, p50, p90, p99, p99.9, max) to FILE
+  --rt-priority N        SCHED_FIFO at priority N when permitted
+  --cpu N                pin to CPU N when permitted
+  --mlock                lock all memory when permitted
   --domain N             DDS domain id (default: the span's dds.domain_id)
   --dds-config FILE      Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
   --quiet                no progress lines
@@ -52,8 +60,9 @@ Exit status: 0 done, 1 DDS failure, 2 bad option or config, 3 a section or the r
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
     const nodes::Args args(argc, argv, kUsage,
-                           {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--domain", "--dds-config"},
-                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source"});
+                           {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--latency-report", "--domain",
+                            "--dds-config", "--rt-priority", "--cpu"},
+                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source", "--mlock"});
     const auto span = nodes::load_span(args);
     if (args.has("--gust-source")) {
         std::printf("%s\n", span.gust_from_dds ? "dds" : "none");
@@ -77,6 +86,8 @@ int run(int argc, char** argv) {
     const long inject_at = args.integer("--inject-nan", -1);
     const bool quiet = args.has("--quiet");
 
+    nodes::configure_realtime("windloads-motion", static_cast<int>(args.integer("--rt-priority", 0)),
+                              static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     const dds::Writer<windloads_Motion> motion_writer(node.participant, node.motion);
     const dds::Reader<windloads_Load> load_reader(node.participant, node.load);
@@ -170,13 +181,52 @@ int run(int argc, char** argv) {
         return answered.size() >= n_sections;
     };
 
+    // Fixed rate: per tick the send time, the answers so far and, once complete, the latency;
+    // allocated before the first tick.
+    struct Ticks {
+        std::vector<double> sent, latency;
+        std::vector<std::size_t> answered;
+        long long on_time = 0, late = 0;
+    } ticks;
+    if (pacing == config::Pacing::fixed_rate) {
+        ticks.sent.assign(static_cast<std::size_t>(steps), 0.0);
+        ticks.latency.assign(static_cast<std::size_t>(steps), std::nan(""));
+        ticks.answered.assign(static_cast<std::size_t>(steps), 0);
+        loads.reserve(64 * n_sections);
+    }
+    auto take_timed_loads = [&](long current) {
+        read_beats();
+        loads.clear();
+        load_reader.take(loads);
+        const double now = nodes::now_seconds();
+        for (const auto& l : loads) {
+            ++received;
+            if (l.status & windloads_LOAD_INVALID_MASK) {
+                ++invalid_loads;
+                continue;
+            }
+            if (l.step < 0 || l.step > current) continue;
+            const auto k = static_cast<std::size_t>(l.step);
+            if (l.step == current) ++ticks.on_time;  // before the next tick is due
+            else ++ticks.late, ++hb.late_loads;
+            if (++ticks.answered[k] == n_sections) ticks.latency[k] = now - ticks.sent[k];
+        }
+    };
     for (; n < steps && !signal.requested(); ++n) {
         if (pacing == config::Pacing::fixed_rate) {
+            // Tick n: send at its due time, then take loads until the next tick is due.
             const double due = start + static_cast<double>(n) * period;
             const double wait = due - nodes::now_seconds();
             if (wait > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+            ticks.sent[static_cast<std::size_t>(n)] = nodes::now_seconds();
             publish_step(n);
-            collect(-1);
+            const double next_due = due + period;
+            nodes::wait_until(waitset, signal, next_due - nodes::now_seconds(), [&] {
+                take_timed_loads(n);
+                return ticks.answered[static_cast<std::size_t>(n)] >= n_sections;
+            });
+            take_timed_loads(n);
+            if (ticks.answered[static_cast<std::size_t>(n)] < n_sections) ++hb.missed_ticks;
         } else {
             answered.clear();
             const double sent = nodes::now_seconds();
@@ -194,7 +244,7 @@ int run(int argc, char** argv) {
         const double now = nodes::now_seconds();
         if (now >= next_progress) {
             hb_writer.write(hb);
-            if (!quiet) {
+            if (!quiet && pacing == config::Pacing::lock_step) {  // no logging between real-time ticks
                 std::fprintf(stderr, "windloads-motion: step %ld/%ld (%.0f steps/s)%s", n + 1, steps,
                              static_cast<double>(n + 1) / (now - start), isatty(2) ? "\r" : "\n");
             }
@@ -203,13 +253,17 @@ int run(int argc, char** argv) {
     }
     const double seconds = nodes::now_seconds() - start;
     if (pacing == config::Pacing::fixed_rate) {
-        // Loads still on their way: wait a little, then count what never came.
+        // Loads still on their way come late; what never comes within the timeout is missing.
         const long long expected = static_cast<long long>(n) * static_cast<long long>(n_sections);
         nodes::wait_until(waitset, signal, span.motion.timeout, [&] {
-            collect(-1);
-            return received - invalid_loads >= expected;
+            take_timed_loads(n);
+            return ticks.on_time + ticks.late >= expected;
         });
-        late_or_missing = expected - (received - invalid_loads);
+        late_or_missing = expected - ticks.on_time - ticks.late;
+        for (long k = 0; k < n; ++k) {
+            const double l = ticks.latency[static_cast<std::size_t>(k)];
+            if (!std::isnan(l)) round_trips.push_back(l);
+        }
     }
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = n - 1;
@@ -226,6 +280,23 @@ int run(int argc, char** argv) {
                 seconds, static_cast<double>(n) / seconds, pacing == config::Pacing::lock_step ? "lock-step" : "fixed-rate");
     if (invalid_loads) std::printf("windloads-motion: %lld loads flagged invalid\n", invalid_loads);
     if (late_or_missing) std::printf("windloads-motion: %lld loads missing at the end\n", late_or_missing);
+    if (pacing == config::Pacing::fixed_rate) {
+        char report[512];
+        std::snprintf(report, sizeof report,
+                      "realtime rate_hz=%.1f ticks=%ld sections=%zu loads_sent=%lld on_time=%lld late=%lld missing=%lld "
+                      "missed_ticks=%lld p50_us=%.1f p90_us=%.1f p99_us=%.1f p999_us=%.1f max_us=%.1f\n",
+                      rate, n, n_sections, static_cast<long long>(n) * static_cast<long long>(n_sections), ticks.on_time,
+                      ticks.late, late_or_missing, static_cast<long long>(hb.missed_ticks), 1e6 * nodes::percentile(round_trips, 50),
+                      1e6 * nodes::percentile(round_trips, 90), 1e6 * nodes::percentile(round_trips, 99),
+                      1e6 * nodes::percentile(round_trips, 99.9), 1e6 * nodes::percentile(round_trips, 100));
+        std::fputs(report, stdout);
+        if (args.has("--latency-report")) {
+            std::ofstream out(args.value("--latency-report"));
+            out << "# windloads-motion fixed-rate run: tick latency = time from sending a tick's motions to the last\n"
+                << "# section's load; on_time = loads before the next tick, late = after, missing = never (within timeout)\n"
+                << report;
+        }
+    }
     std::printf("summary steps=%ld sections=%zu seconds=%.3f steps_per_s=%.1f rtt_p50_us=%.1f rtt_p90_us=%.1f "
                 "rtt_p99_us=%.1f rtt_max_us=%.1f\n",
                 n, n_sections, seconds, static_cast<double>(n) / seconds, 1e6 * nodes::percentile(round_trips, 50),

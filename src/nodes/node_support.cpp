@@ -1,6 +1,11 @@
 #include "nodes/node_support.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include <sched.h>
+#include <sys/mman.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -115,6 +120,28 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
         if (!out) throw std::runtime_error("cannot write " + tmp);
     }
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+void configure_realtime(const char* who, int priority, int cpu, bool lock_memory) {
+    if (lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+        std::fprintf(stderr, "%s: mlockall not permitted (%s): memory stays pageable\n", who, std::strerror(errno));
+    }
+    if (cpu >= 0) {
+        cpu_set_t set;
+        CPU_ZERO(&set);
+        CPU_SET(cpu, &set);
+        if (sched_setaffinity(0, sizeof set, &set) != 0) {
+            std::fprintf(stderr, "%s: cannot pin to CPU %d (%s): running unpinned\n", who, cpu, std::strerror(errno));
+        }
+    }
+    if (priority > 0) {
+        sched_param p{};
+        p.sched_priority = priority;
+        if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
+            std::fprintf(stderr, "%s: SCHED_FIFO priority %d not permitted (%s): normal scheduling\n", who, priority,
+                         std::strerror(errno));
+        }
+    }
 }
 
 double now_seconds() {

@@ -74,6 +74,10 @@ windloads_Load load_sample(const windloads_Motion& m, const aero::SectionLoads& 
 std::vector<std::uint8_t> read_file(const std::string& path);
 void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
+// Real-time settings, each optional: SCHED_FIFO at priority (> 0), pinned to cpu (>= 0), all
+// memory locked.  What is not permitted is said in one line on stderr; the run goes on without it.
+void configure_realtime(const char* who, int priority, int cpu, bool lock_memory);
+
 // Seconds on the steady clock.
 double now_seconds();
 

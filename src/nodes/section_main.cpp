@@ -43,6 +43,9 @@ Options:
   --checkpoint FILE   where to keep the committed state
   --checkpoint-every N  committed steps between checkpoints (default 1)
   --resume            start from the checkpoint FILE if it exists
+  --rt-priority N     SCHED_FIFO at priority N when permitted
+  --cpu N             pin to CPU N when permitted
+  --mlock             lock all memory when permitted
   --help              this text
 
 Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config or checkpoint.
@@ -51,7 +54,8 @@ Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config or checkpoint.
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;  // before any thread starts
     const nodes::Args args(argc, argv, kUsage,
-                           {"--span", "--section", "--domain", "--dds-config", "--checkpoint", "--checkpoint-every"}, {"--resume"});
+                           {"--span", "--section", "--domain", "--dds-config", "--checkpoint", "--checkpoint-every", "--rt-priority", "--cpu"},
+                           {"--resume", "--mlock"});
     const auto span = nodes::load_span(args);
     const long id = args.integer("--section", -1);
     const config::SectionConfig* section = span.section(static_cast<int>(id));
@@ -82,6 +86,8 @@ int run(int argc, char** argv) {
         checkpointed = service.last_committed_step();
     };
 
+    nodes::configure_realtime("windloads-section", static_cast<int>(args.integer("--rt-priority", 0)),
+                              static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion);
     const dds::Writer<windloads_Load> load_writer(node.participant, node.load);

@@ -1,5 +1,6 @@
 #include "nodes/section_service.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -17,8 +18,9 @@ SectionService::SectionService(const aero::SectionModel& model, double influence
     : model_(model),
       influence_length_(influence_length),
       fingerprint_(aero::state_fingerprint(model.parameters())),
-      state_(model.initial_state()) {
-    committed_.emplace_back(-1, state_);
+      state_(model.initial_state()),
+      committed_(kRollbackDepth) {
+    remember_commit();
 }
 
 windloads_Load SectionService::reply(const windloads_Motion& m, const aero::SectionLoads& loads, std::uint32_t extra,
@@ -37,18 +39,22 @@ windloads_Load SectionService::rejected(const windloads_Motion& m) {
 }
 
 void SectionService::remember_commit() {
-    committed_.emplace_back(last_step_, state_);
-    while (committed_.size() > kRollbackDepth) committed_.pop_front();
+    committed_[committed_next_] = {last_step_, state_};
+    committed_next_ = (committed_next_ + 1) % committed_.size();
+    committed_count_ = std::min(committed_count_ + 1, committed_.size());
 }
 
 std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, double u, double w, std::uint32_t extra) {
     ++counters_.samples_received;
     if (m.iteration == windloads_MOTION_ROLLBACK) {
-        for (auto it = committed_.rbegin(); it != committed_.rend(); ++it) {
-            if (it->first == m.step) {
-                state_ = it->second;
+        // Newest first; the entries after the one found are forgotten.
+        for (std::size_t back = 1; back <= committed_count_; ++back) {
+            const std::size_t slot = (committed_next_ + committed_.size() - back) % committed_.size();
+            if (committed_[slot].first == m.step) {
+                state_ = committed_[slot].second;
                 last_step_ = m.step;
-                committed_.erase(it.base(), committed_.end());
+                committed_next_ = (slot + 1) % committed_.size();
+                committed_count_ -= back - 1;
                 trial_.reset();
                 aero::SectionLoads none;
                 return reply(m, none, 0, 0.0);
@@ -128,8 +134,8 @@ void SectionService::restore(const std::vector<std::uint8_t>& bytes) {
     state_ = aero::decode_state(state, fingerprint_, step);
     last_step_ = step;
     trial_.reset();
-    committed_.clear();
-    committed_.emplace_back(last_step_, state_);
+    committed_next_ = committed_count_ = 0;
+    remember_commit();
     last_commit_.reset();
     const std::size_t at = sizeof n + n;
     if (bytes[at] == 1) {

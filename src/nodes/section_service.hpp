@@ -14,7 +14,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <vector>
 
@@ -55,7 +54,9 @@ private:
     };
     std::optional<Trial> trial_;
     std::optional<windloads_Load> last_commit_;  // re-sent when a commit comes again (kept in checkpoints)
-    std::deque<std::pair<long long, aero::SectionState>> committed_;  // for rollbacks
+    // The last committed states, for rollbacks: a ring allocated once (no allocation per step).
+    std::vector<std::pair<long long, aero::SectionState>> committed_;
+    std::size_t committed_next_ = 0, committed_count_ = 0;
     windloads_Heartbeat counters_{};
 };
 

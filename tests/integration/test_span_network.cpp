@@ -255,7 +255,7 @@ TEST(SpanNetwork, FixedRateCsvPlaybackIsRecordedCompletely) {
     auto span = start_span(f, 2);
     ASSERT_TRUE(Process::exited_with(span.motion->wait(240), 0)) << span.motion->log();
     EXPECT_NE(span.motion->log().find("fixed-rate pacing"), std::string::npos) << span.motion->log();
-    EXPECT_EQ(span.motion->log().find("missing"), std::string::npos) << span.motion->log();
+    EXPECT_NE(span.motion->log().find(" missing=0 "), std::string::npos) << span.motion->log();
     ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
     for (auto& s : span.sections) EXPECT_TRUE(Process::exited_with(s->wait(60), 0)) << s->log();
     expect_matches_offline_model(f, 400);
@@ -328,4 +328,37 @@ TEST(SpanNetwork, GustCsvIsReproducibleAndResumes) {
     EXPECT_NE(a.find(body), std::string::npos) << "the resumed field is not the tail of the full one";
     EXPECT_EQ(std::count(a.begin(), a.end(), '\n'), 3 + 1200);
     EXPECT_TRUE(fs::exists(f.dir / "a" / "targets_psd.csv"));
+}
+
+TEST(SpanNetwork, OneKilohertzRealTimeRunReportsAndItsCountersAddUp) {
+    SpanFixture f("realtime", 33, 3000, 4);
+    {
+        std::string text = test_support::read_text(f.span_file.string());
+        text.replace(text.find("time_step: 0.01"), 15, "time_step: 0.001");
+        const auto a = text.find("pacing: lock_step");
+        text.replace(a, 17, "pacing: fixed_rate, rate_hz: 1000");
+        std::ofstream(f.span_file) << text;
+    }
+    const auto report = f.dir / "latency.txt";
+    auto span = start_span(f, 4, {"--latency-report", report.string()});
+    ASSERT_TRUE(Process::exited_with(span.motion->wait(240), 0)) << span.motion->log();
+    const auto rec = span.recorder->wait(60);
+    ASSERT_TRUE(rec.has_value() && WIFEXITED(*rec)) << span.recorder->log();
+    const std::string text = test_support::read_text(report.string());
+    auto field = [&](const std::string& key) {
+        const auto at = text.find(" " + key + "=");
+        EXPECT_NE(at, std::string::npos) << key << " in " << text;
+        return std::stod(text.substr(at + key.size() + 2));
+    };
+    const double sent = field("loads_sent"), on_time = field("on_time"), late = field("late"), missing = field("missing");
+    EXPECT_EQ(field("ticks"), 3000.0);
+    EXPECT_EQ(sent, 3000.0 * 4);
+    EXPECT_EQ(sent, on_time + late + missing);  // every load is on time, late or missing
+    EXPECT_GT(on_time, 0.5 * sent);
+    for (const char* key : {"p50_us", "p90_us", "p99_us", "p999_us", "max_us"}) EXPECT_GT(field(key), 0.0);
+    EXPECT_LE(field("p50_us"), field("p99_us"));
+    // The recorder holds exactly the loads the motion source received.
+    double recorded = 0.0;
+    for (int id = 1; id <= 4; ++id) recorded += static_cast<double>(tools::valid_loads(read_section(f.dir / "rec", id)).size());
+    EXPECT_EQ(recorded, on_time + late);
 }

@@ -24,7 +24,7 @@ struct Client::Impl {
           motion_topic(participant, o.motion_topic),
           load_topic(participant, o.load_topic),
           heartbeat_topic(participant, o.heartbeat_topic),
-          motion_writer(participant, motion_topic),
+          motion_writer(participant, motion_topic, sections),
           load_reader(participant, load_topic),
           heartbeat_writer(participant, heartbeat_topic),
           heartbeat_reader(participant, heartbeat_topic),
@@ -107,7 +107,7 @@ struct Client::Impl {
     dds::Topic<windloads_Motion> motion_topic;
     dds::Topic<windloads_Load> load_topic;
     dds::Topic<windloads_Heartbeat> heartbeat_topic;
-    dds::Writer<windloads_Motion> motion_writer;
+    dds::SectionWriters<windloads_Motion> motion_writer;
     dds::Reader<windloads_Load> load_reader;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;
@@ -135,7 +135,7 @@ void Client::wait_for_sections(double timeout_seconds) {
     std::set<int> alive;
     const double start = now();
     std::vector<windloads_Heartbeat> beats;
-    while (alive.size() < m.sections.size() || m.motion_writer.matched_readers() < m.sections.size() ||
+    while (alive.size() < m.sections.size() || m.motion_writer.unmatched() > 0 ||
            m.load_reader.matched_writers() < m.sections.size()) {
         beats.clear();
         m.heartbeat_reader.take(beats);

@@ -68,8 +68,9 @@ template <typename T>
 class Writer : public Entity {
 public:
     Writer(const Participant& participant, const Topic<T>& topic)
-        : Entity(check(dds_create_writer(participant.handle(), topic.handle(), TopicDescriptor<T>::qos().get(), nullptr),
-                       "dds_create_writer")) {}
+        : Writer(participant, topic, TopicDescriptor<T>::qos()) {}
+    Writer(const Participant& participant, const Topic<T>& topic, const Qos& qos)
+        : Entity(check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr), "dds_create_writer")) {}
     void write(const T& sample) const { check(dds_write(handle(), &sample), "dds_write"); }
     std::uint32_t matched_readers() const {
         dds_publication_matched_status_t st;
@@ -82,8 +83,9 @@ template <typename T>
 class Reader : public Entity {
 public:
     Reader(const Participant& participant, const Topic<T>& topic)
-        : Entity(check(dds_create_reader(participant.handle(), topic.handle(), TopicDescriptor<T>::qos().get(), nullptr),
-                       "dds_create_reader")) {}
+        : Reader(participant, topic, TopicDescriptor<T>::qos()) {}
+    Reader(const Participant& participant, const Topic<T>& topic, const Qos& qos)
+        : Entity(check(dds_create_reader(participant.handle(), topic.handle(), qos.get(), nullptr), "dds_create_reader")) {}
 
     // Takes every available sample with valid data and appends it to out; returns how many.
     std::size_t take(std::vector<T>& out) const {

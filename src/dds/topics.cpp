@@ -37,4 +37,6 @@ Qos heartbeat_qos() {
     return q;
 }
 
+std::string section_partition(int section_id) { return "windloads_section_" + std::to_string(section_id); }
+
 }  // namespace windloads::dds

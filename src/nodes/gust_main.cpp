@@ -100,8 +100,10 @@ int run(int argc, char** argv) {
     }
 
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Writer<windloads_Gust> gust_writer(node.participant, node.gust);
-    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion);
+    std::vector<int> ids;
+    for (const auto& sec : span.sections) ids.push_back(sec.id);
+    const dds::SectionWriters<windloads_Gust> gust_writer(node.participant, node.gust, ids);
+    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion, dds::all_sections_reader_qos<windloads_Motion>());
     const dds::ReadCondition motion_ready(motion_reader);
     node.waitset.attach(motion_ready, 2);
     auto hb = nodes::heartbeat(windloads_NODE_GUST, -1, windloads_NODE_STARTING);
@@ -110,9 +112,9 @@ int run(int argc, char** argv) {
     // Volatile topic: samples sent before a section's reader matched would be lost.
     const std::size_t n_sections = span.sections.size();
     if (!nodes::wait_until(node.waitset, signal, std::max(span.motion.timeout, 5.0),
-                           [&] { return gust_writer.matched_readers() >= n_sections; })) {
+                           [&] { return gust_writer.unmatched() == 0; })) {
         if (signal.requested()) return nodes::kExitOk;
-        std::fprintf(stderr, "windloads-gust: only %u of %zu sections subscribed to the gust topic\n", gust_writer.matched_readers(), n_sections);
+        std::fprintf(stderr, "windloads-gust: %zu of %zu sections did not subscribe to the gust topic\n", gust_writer.unmatched(), n_sections);
         return nodes::kExitPeerTimeout;
     }
 

@@ -89,7 +89,9 @@ int run(int argc, char** argv) {
     nodes::configure_realtime("windloads-motion", static_cast<int>(args.integer("--rt-priority", 0)),
                               static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Writer<windloads_Motion> motion_writer(node.participant, node.motion);
+    std::vector<int> ids;
+    for (const auto& sec : span.sections) ids.push_back(sec.id);
+    const dds::SectionWriters<windloads_Motion> motion_writer(node.participant, node.motion, ids);
     const dds::Reader<windloads_Load> load_reader(node.participant, node.load);
     const dds::ReadCondition load_ready(load_reader);
     node.waitset.attach(load_ready, 2);
@@ -125,7 +127,7 @@ int run(int argc, char** argv) {
     const double discovery_timeout = std::max(span.motion.timeout, 5.0);
     const bool discovered = nodes::wait_until(waitset, signal, discovery_timeout, [&] {
         read_beats();
-        return alive.size() >= n_sections && recorder_alive && gust_alive && motion_writer.matched_readers() >= n_sections &&
+        return alive.size() >= n_sections && recorder_alive && gust_alive && motion_writer.unmatched() == 0 &&
                load_reader.matched_writers() >= n_sections;
     });
     if (signal.requested()) return nodes::kExitOk;

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <sys/resource.h>
+
 #include "aero/state_codec.hpp"
 #include "nodes/node_support.hpp"
 #include "nodes/section_service.hpp"
@@ -89,14 +91,16 @@ int run(int argc, char** argv) {
     nodes::configure_realtime("windloads-section", static_cast<int>(args.integer("--rt-priority", 0)),
                               static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion);
+    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion,
+                                                      dds::section_reader_qos<windloads_Motion>(section->id));
     const dds::Writer<windloads_Load> load_writer(node.participant, node.load);
     const dds::ReadCondition motion_ready(motion_reader);
     node.waitset.attach(motion_ready, 2);
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
     std::unique_ptr<dds::ReadCondition> gust_ready;
     if (span.gust_from_dds) {
-        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust);
+        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust,
+                                                                    dds::section_reader_qos<windloads_Gust>(section->id));
         gust_ready = std::make_unique<dds::ReadCondition>(*gust_reader);
         node.waitset.attach(*gust_ready, 3);
     }
@@ -169,6 +173,12 @@ int run(int argc, char** argv) {
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = service.last_committed_step();
     hb_writer.write(hb);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                       1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+    std::fprintf(stderr, "windloads-section %d: %lld samples, cpu_s=%.3f\n", section->id,
+                 static_cast<long long>(hb.samples_received), cpu);
     if (hb.rejected_duplicate || hb.rejected_out_of_order || hb.non_finite_inputs || hb.step_gaps || hb.unknown_section) {
         std::fprintf(stderr,
                      "windloads-section %d: %lld duplicate, %lld out-of-order, %lld non-finite, %lld gaps, %lld unknown-section samples\n",

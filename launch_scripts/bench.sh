@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# Network benchmarks (figures, not tests): lock-step round trip of 1 section over UDP loopback and
+# over Cyclone's shared memory (iceoryx; iox-roudi started and stopped here), each beside ddsperf
+# ping/pong on the same config; then lock-step steps/s, p99 step latency and CPU time per section
+# step against the number of section processes (1, 2, 4, 8, 16, 32).  Prints a table, writes
+# DIR/bench.csv and DIR/bench.png.
+#
+# Usage: launch_scripts/bench.sh [--steps N] [--counts LIST] [--domain N] [--out DIR]
+#   --steps N      lock-step steps per run (default 5000)
+#   --counts LIST  section counts (default 1,2,4,8,16,32)
+#   --domain N     DDS domain id (default 70; ddsperf uses N+1)
+#   --out DIR      (default out/bench)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+steps=5000
+counts="1,2,4,8,16,32"
+domain=70
+out="$here/out/bench"
+while (($#)); do
+  case "$1" in
+    --steps) steps="$2"; shift 2 ;;
+    --counts) counts="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
+if ! command -v iox-roudi >/dev/null; then
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq iceoryx >/dev/null || echo "bench.sh: iceoryx not installable: no shared-memory figures" >&2
+fi
+bin="${WINDLOADS_BIN:-$here/build}"
+mkdir -p "$out"
+roudi_pid=""
+cleanup() { [[ -n "$roudi_pid" ]] && kill "$roudi_pid" 2>/dev/null; wait 2>/dev/null || true; }
+trap cleanup EXIT
+trap 'cleanup; exit 130' INT TERM
+
+span_of() {  # sections -> span file
+  local n=$1 span="$out/span_$1.yaml"
+  {
+    echo "name: bench_$n"
+    echo "dds: {domain_id: $domain}"
+    echo "time_step: 0.01"
+    echo "steps: $steps"
+    echo "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, frequency_hz: 0.2, ramp_periods: 1, pacing: lock_step, timeout_s: 30}"
+    echo "sections:"
+    for i in $(seq "$n"); do
+      echo "  - {id: $i, y: $((50 * i)), deck: $here/config/decks/akashi.yaml, influence_length: 50, mean_wind_speed: 40}"
+    done
+  } >"$span"
+  echo "$span"
+}
+run_span() {  # sections config -> "steps_per_s p50 p99 cpu_us_per_section_step"
+  local n=$1 cfg=$2 log="$out/run_${1}_$2"
+  WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$(span_of "$n")" --out "$log" \
+    --dds-config "$here/config/dds/$cfg.xml" --no-plot >"$log.txt" 2>&1 || true
+  local summary cpu
+  summary=$(grep '^summary' "$log.txt" || echo "")
+  cpu=$(grep -ho 'cpu_s=[0-9.]*' "$log"/logs/section_*.log 2>/dev/null | cut -d= -f2 | awk -v s="$steps" '{ t += $1; n++ } END { if (n) printf "%.1f", 1e6 * t / (n * s); else print "nan" }')
+  echo "$(sed -n 's/.* steps_per_s=\([^ ]*\).*/\1/p' <<<"$summary") $(sed -n 's/.* rtt_p50_us=\([^ ]*\).*/\1/p' <<<"$summary") $(sed -n 's/.* rtt_p99_us=\([^ ]*\).*/\1/p' <<<"$summary") $cpu"
+}
+ddsperf_rtt() {  # config -> "p50 p99" round trip (ddsperf prints half of it)
+  local cfg=$1 log="$out/ddsperf_$1"
+  CYCLONEDDS_URI="file://$here/config/dds/$cfg.xml" ddsperf -i $((domain + 1)) -D 12 pong waitset >"$log.pong" 2>&1 &
+  local pong=$!
+  CYCLONEDDS_URI="file://$here/config/dds/$cfg.xml" ddsperf -i $((domain + 1)) -D 10 ping waitset >"$log.ping" 2>&1 || true
+  kill "$pong" 2>/dev/null || true
+  wait "$pong" 2>/dev/null || true
+  for col in "50%" "99%"; do
+    awk -v want="$col" '/ size [0-9]+ mean/ { if ($2 + 0 < 3) next
+      for (i = 1; i <= NF; i++) if ($i == want) { v = $(i+1); sub(/us$/, "", v); print v + 0 } }' "$log.ping" |
+      sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) printf "nan "; else printf "%.1f ", 2 * v[int((NR + 1) / 2)] }'
+  done
+  echo
+}
+
+echo "config,sections,steps_per_s,rtt_p50_us,rtt_p99_us,cpu_us_per_section_step,ddsperf_p50_us,ddsperf_p99_us" >"$out/bench.csv"
+printf '%-9s %8s %10s %10s %10s %12s %12s %12s\n' config sections steps/s p50_us p99_us cpu_us/step ddsperf_p50 ddsperf_p99
+for cfg in loopback shm; do
+  if [[ $cfg == shm ]]; then
+    command -v iox-roudi >/dev/null || continue
+    iox-roudi >"$out/roudi.log" 2>&1 &
+    roudi_pid=$!
+    for _ in $(seq 50); do grep -q "RouDi is ready" "$out/roudi.log" 2>/dev/null && break; sleep 0.1; done
+  fi
+  read -r dp50 dp99 <<<"$(ddsperf_rtt "$cfg")"
+  read -r sps p50 p99 cpu <<<"$(run_span 1 "$cfg")"
+  printf '%-9s %8s %10s %10s %10s %12s %12s %12s\n' "$cfg" 1 "$sps" "$p50" "$p99" "$cpu" "$dp50" "$dp99"
+  echo "$cfg,1,$sps,$p50,$p99,$cpu,$dp50,$dp99" >>"$out/bench.csv"
+  if [[ $cfg == loopback ]]; then
+    for n in ${counts//,/ }; do
+      [[ $n == 1 ]] && continue
+      read -r sps p50 p99 cpu <<<"$(run_span "$n" "$cfg")"
+      printf '%-9s %8s %10s %10s %10s %12s\n' "$cfg" "$n" "$sps" "$p50" "$p99" "$cpu"
+      echo "$cfg,$n,$sps,$p50,$p99,$cpu,," >>"$out/bench.csv"
+    done
+  fi
+done
+/usr/bin/python3 - "$out" <<'PY'
+import csv, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+d = sys.argv[1]
+rows = [r for r in csv.DictReader(open(os.path.join(d, "bench.csv"))) if r["config"] == "loopback"]
+n = [int(r["sections"]) for r in rows]
+fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+a.loglog(n, [float(r["steps_per_s"]) for r in rows], "o-")
+a.axhline(500, color="grey", ls=":", label="target 500 steps/s")
+a.set_xlabel("section processes"); a.set_ylabel("lock-step steps/s"); a.grid(True, which="both", alpha=0.3); a.legend()
+b.loglog(n, [float(r["rtt_p99_us"]) for r in rows], "o-", label="p99 step latency")
+b.loglog(n, [float(r["rtt_p50_us"]) for r in rows], "s-", label="p50 step latency")
+b.set_xlabel("section processes"); b.set_ylabel("µs"); b.grid(True, which="both", alpha=0.3); b.legend()
+fig.suptitle("windloads lock-step on this machine (UDP loopback)")
+fig.tight_layout(); fig.savefig(os.path.join(d, "bench.png"), dpi=100)
+print("plot:", os.path.join(d, "bench.png"))
+PY

@@ -52,14 +52,17 @@ span_of() {  # sections -> span file
   } >"$span"
   echo "$span"
 }
-run_span() {  # sections config -> "steps_per_s p50 p99 cpu_us_per_section_step"
+run_span() {  # sections config -> "steps_per_s p50 p99 cpu_us_per_section_step cpu_us_motion_per_step cpu_us_recorder_per_step"
   local n=$1 cfg=$2 log="$out/run_${1}_$2"
   WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$(span_of "$n")" --out "$log" \
     --dds-config "$here/config/dds/$cfg.xml" --no-plot >"$log.txt" 2>&1 || true
   local summary cpu
   summary=$(grep '^summary' "$log.txt" || echo "")
   cpu=$(grep -ho 'cpu_s=[0-9.]*' "$log"/logs/section_*.log 2>/dev/null | cut -d= -f2 | awk -v s="$steps" '{ t += $1; n++ } END { if (n) printf "%.1f", 1e6 * t / (n * s); else print "nan" }')
-  echo "$(sed -n 's/.* steps_per_s=\([^ ]*\).*/\1/p' <<<"$summary") $(sed -n 's/.* rtt_p50_us=\([^ ]*\).*/\1/p' <<<"$summary") $(sed -n 's/.* rtt_p99_us=\([^ ]*\).*/\1/p' <<<"$summary") $cpu"
+  local motion_cpu recorder_cpu
+  motion_cpu=$(sed -n 's/.* cpu_s=\([^ ]*\).*/\1/p' <<<"$summary" | awk -v s="$steps" '{ printf "%.1f", 1e6 * $1 / s }')
+  recorder_cpu=$(sed -n 's/^windloads-record: cpu_s=//p' "$log/logs/record.log" 2>/dev/null | awk -v s="$steps" '{ printf "%.1f", 1e6 * $1 / s }')
+  echo "$(sed -n 's/.* steps_per_s=\([^ ]*\).*/\1/p' <<<"$summary") $(sed -n 's/.* rtt_p50_us=\([^ ]*\).*/\1/p' <<<"$summary") $(sed -n 's/.* rtt_p99_us=\([^ ]*\).*/\1/p' <<<"$summary") $cpu ${motion_cpu:-nan} ${recorder_cpu:-nan}"
 }
 ddsperf_rtt() {  # config -> "p50 p99" round trip (ddsperf prints half of it)
   local cfg=$1 log="$out/ddsperf_$1"
@@ -76,8 +79,9 @@ ddsperf_rtt() {  # config -> "p50 p99" round trip (ddsperf prints half of it)
   echo
 }
 
-echo "config,sections,steps_per_s,rtt_p50_us,rtt_p99_us,cpu_us_per_section_step,ddsperf_p50_us,ddsperf_p99_us" >"$out/bench.csv"
-printf '%-9s %8s %10s %10s %10s %12s %12s %12s\n' config sections steps/s p50_us p99_us cpu_us/step ddsperf_p50 ddsperf_p99
+echo "config,sections,steps_per_s,rtt_p50_us,rtt_p99_us,cpu_us_per_section_step,cpu_us_motion_per_step,cpu_us_recorder_per_step,ddsperf_p50_us,ddsperf_p99_us" >"$out/bench.csv"
+printf '%-9s %8s %10s %10s %10s %12s %12s %12s %12s %12s\n' config sections steps/s p50_us p99_us cpu/section motion_cpu recorder_cpu ddsperf_p50 ddsperf_p99
+echo "(cpu in us per step: per section process, the motion node, the recorder)"
 for cfg in loopback shm; do
   if [[ $cfg == shm ]]; then
     command -v iox-roudi >/dev/null || continue
@@ -86,15 +90,15 @@ for cfg in loopback shm; do
     for _ in $(seq 50); do grep -q "RouDi is ready" "$out/roudi.log" 2>/dev/null && break; sleep 0.1; done
   fi
   read -r dp50 dp99 <<<"$(ddsperf_rtt "$cfg")"
-  read -r sps p50 p99 cpu <<<"$(run_span 1 "$cfg")"
-  printf '%-9s %8s %10s %10s %10s %12s %12s %12s\n' "$cfg" 1 "$sps" "$p50" "$p99" "$cpu" "$dp50" "$dp99"
-  echo "$cfg,1,$sps,$p50,$p99,$cpu,$dp50,$dp99" >>"$out/bench.csv"
+  read -r sps p50 p99 cpu mcpu rcpu <<<"$(run_span 1 "$cfg")"
+  printf '%-9s %8s %10s %10s %10s %12s %12s %12s %12s %12s\n' "$cfg" 1 "$sps" "$p50" "$p99" "$cpu" "$mcpu" "$rcpu" "$dp50" "$dp99"
+  echo "$cfg,1,$sps,$p50,$p99,$cpu,$mcpu,$rcpu,$dp50,$dp99" >>"$out/bench.csv"
   if [[ $cfg == loopback ]]; then
     for n in ${counts//,/ }; do
       [[ $n == 1 ]] && continue
-      read -r sps p50 p99 cpu <<<"$(run_span "$n" "$cfg")"
-      printf '%-9s %8s %10s %10s %10s %12s\n' "$cfg" "$n" "$sps" "$p50" "$p99" "$cpu"
-      echo "$cfg,$n,$sps,$p50,$p99,$cpu,," >>"$out/bench.csv"
+      read -r sps p50 p99 cpu mcpu rcpu <<<"$(run_span "$n" "$cfg")"
+      printf '%-9s %8s %10s %10s %10s %12s %12s %12s\n' "$cfg" "$n" "$sps" "$p50" "$p99" "$cpu" "$mcpu" "$rcpu"
+      echo "$cfg,$n,$sps,$p50,$p99,$cpu,$mcpu,$rcpu,," >>"$out/bench.csv"
     done
   fi
 done

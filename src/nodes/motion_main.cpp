@@ -300,10 +300,10 @@ int run(int argc, char** argv) {
         }
     }
     std::printf("summary steps=%ld sections=%zu seconds=%.3f steps_per_s=%.1f rtt_p50_us=%.1f rtt_p90_us=%.1f "
-                "rtt_p99_us=%.1f rtt_max_us=%.1f\n",
+                "rtt_p99_us=%.1f rtt_max_us=%.1f cpu_s=%.3f\n",
                 n, n_sections, seconds, static_cast<double>(n) / seconds, 1e6 * nodes::percentile(round_trips, 50),
                 1e6 * nodes::percentile(round_trips, 90), 1e6 * nodes::percentile(round_trips, 99),
-                1e6 * nodes::percentile(round_trips, 100));
+                1e6 * nodes::percentile(round_trips, 100), nodes::process_cpu_seconds());
     // Give the last heartbeat time to reach the others (reliable, but the process is about to go).
     nodes::wait_until(waitset, signal, 0.3, [] { return false; });
     return nodes::kExitOk;

@@ -78,6 +78,9 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
 // memory locked.  What is not permitted is said in one line on stderr; the run goes on without it.
 void configure_realtime(const char* who, int priority, int cpu, bool lock_memory);
 
+// CPU time (user + system) this process has used [s].
+double process_cpu_seconds();
+
 // Seconds on the steady clock.
 double now_seconds();
 

@@ -155,6 +155,7 @@ int run(int argc, char** argv) {
     }
     if (!source.finished()) std::printf("  stopped before the motion source finished\n");
     std::printf("record %s\n", ok ? "complete" : "INCOMPLETE");
+    std::printf("windloads-record: cpu_s=%.3f\n", nodes::process_cpu_seconds());
     return ok ? nodes::kExitOk : nodes::kExitIncomplete;
 }
 

@@ -3,8 +3,6 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <sys/resource.h>
-
 #include "aero/state_codec.hpp"
 #include "nodes/node_support.hpp"
 #include "nodes/section_service.hpp"
@@ -173,12 +171,8 @@ int run(int argc, char** argv) {
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = service.last_committed_step();
     hb_writer.write(hb);
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    const double cpu = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                       1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
     std::fprintf(stderr, "windloads-section %d: %lld samples, cpu_s=%.3f\n", section->id,
-                 static_cast<long long>(hb.samples_received), cpu);
+                 static_cast<long long>(hb.samples_received), nodes::process_cpu_seconds());
     if (hb.rejected_duplicate || hb.rejected_out_of_order || hb.non_finite_inputs || hb.step_gaps || hb.unknown_section) {
         std::fprintf(stderr,
                      "windloads-section %d: %lld duplicate, %lld out-of-order, %lld non-finite, %lld gaps, %lld unknown-section samples\n",

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -39,6 +40,8 @@ Options:
   --pacing MODE          lock_step or fixed_rate (default: the span's)
   --rate HZ              fixed_rate step rate (default: the span's motion.rate_hz)
   --wait-recorder        wait for a recorder before starting
+  --wait-for-restart     lock-step: when a section loses its heartbeat, keep waiting (up to the
+                         timeout) for it to come back instead of stopping at once
   --inject-nan STEP      fault test: at STEP, send every section a NaN sample before the real one
   --latency-csv FILE     write the round trip of every step [s] to FILE
   --latency-report FILE  fixed rate: write the summary (counts, p50, p90, p99, p99.9, max) to FILE
@@ -62,7 +65,7 @@ int run(int argc, char** argv) {
     const nodes::Args args(argc, argv, kUsage,
                            {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--latency-report", "--domain",
                             "--dds-config", "--rt-priority", "--cpu"},
-                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source", "--mlock"});
+                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source", "--mlock", "--wait-for-restart"});
     const auto span = nodes::load_span(args);
     if (args.has("--gust-source")) {
         std::printf("%s\n", span.gust_from_dds ? "dds" : "none");
@@ -108,10 +111,16 @@ int run(int argc, char** argv) {
     bool recorder_alive = !args.has("--wait-recorder");
     bool gust_alive = !span.gust_from_dds;
     std::vector<windloads_Heartbeat> beats;
+    // Last heartbeat of every section: a section silent for longer than the heartbeat lease (3 s,
+    // a heartbeat a second) is lost - killed, stopped or cut off.
+    std::map<int, double> last_beat;
+    constexpr double kHeartbeatLease = 3.0;
     auto read_beats = [&] {
         beats.clear();
         hb_reader.take(beats);
+        const double now = nodes::now_seconds();
         for (const auto& b : beats) {
+            if (b.node_kind == windloads_NODE_SECTION) last_beat[b.section_id] = now;
             if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING) alive.insert(b.section_id);
             if (b.node_kind == windloads_NODE_RECORDER && b.state == windloads_NODE_RUNNING) recorder_alive = true;
             if (b.node_kind == windloads_NODE_GUST && b.state == windloads_NODE_RUNNING) gust_alive = true;
@@ -233,12 +242,34 @@ int run(int argc, char** argv) {
             answered.clear();
             const double sent = nodes::now_seconds();
             publish_step(n);
-            if (!nodes::wait_until(waitset, signal, span.motion.timeout, [&] { return collect(n); })) {
+            // Wait for every load, unless a section that owes one has lost its heartbeat (then stop
+            // at once, or with --wait-for-restart keep waiting up to the timeout for it to come back).
+            std::string lost;
+            const bool complete = nodes::wait_until(waitset, signal, span.motion.timeout, [&] {
+                if (collect(n)) return true;
+                if (args.has("--wait-for-restart")) return false;
+                const double now = nodes::now_seconds();
+                lost.clear();
+                for (const auto& sec : span.sections) {
+                    if (!answered.count(sec.id) && now - last_beat[sec.id] > kHeartbeatLease) {
+                        lost += (lost.empty() ? "" : ", ") + std::to_string(sec.id);
+                    }
+                }
+                return !lost.empty();
+            });
+            if (!complete || !lost.empty()) {
                 if (signal.requested()) break;
-                std::fprintf(stderr, "windloads-motion: step %ld: no load after %.1f s from section(s) %s\n", n,
-                             span.motion.timeout, missing_sections(answered).c_str());
+                if (!lost.empty()) {
+                    std::fprintf(stderr, "windloads-motion: step %ld: section(s) %s lost (no heartbeat for %.0f s); stopping\n", n,
+                                 lost.c_str(), kHeartbeatLease);
+                } else {
+                    std::fprintf(stderr, "windloads-motion: step %ld: no load after %.1f s from section(s) %s\n", n,
+                                 span.motion.timeout, missing_sections(answered).c_str());
+                }
                 hb.state = windloads_NODE_FAILED;
+                hb.last_step = n - 1;  // the last step every section answered: a recorder keeps those
                 hb_writer.write(hb);
+                nodes::wait_until(waitset, signal, 0.3, [] { return false; });  // let the heartbeat go out
                 return nodes::kExitPeerTimeout;
             }
             round_trips.push_back(nodes::now_seconds() - sent);

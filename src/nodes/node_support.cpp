@@ -56,7 +56,9 @@ void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();
     reader.take(beats_);
     for (const auto& b : beats_) {
-        if (b.node_kind == windloads_NODE_MOTION && b.state == windloads_NODE_FINISHED && !finished()) {
+        // FAILED (the source stopped on a lost section) ends the run as FINISHED does.
+        if (b.node_kind == windloads_NODE_MOTION && (b.state == windloads_NODE_FINISHED || b.state == windloads_NODE_FAILED) &&
+            !finished()) {
             last_step_ = b.last_step;
             finished_at_ = now_seconds();
         }

@@ -362,3 +362,26 @@ TEST(SpanNetwork, OneKilohertzRealTimeRunReportsAndItsCountersAddUp) {
     for (int id = 1; id <= 4; ++id) recorded += static_cast<double>(tools::valid_loads(read_section(f.dir / "rec", id)).size());
     EXPECT_EQ(recorded, on_time + late);
 }
+
+TEST(SpanNetwork, StoppedSectionIsNamedWithinTheLeaseAndTheRecordStaysIntact) {
+    SpanFixture f("sigstop", 34, 100000000, 3, 60.0);  // a long timeout: the heartbeat must be what tells
+    auto span = start_span(f, 3);
+    const auto csv = f.dir / "rec" / "section_2.csv";
+    ASSERT_TRUE(test_support::eventually([&] { return fs::exists(csv) && line_count(csv) > 300; }, 120)) << span.motion->log();
+    span.sections[1]->signal(SIGSTOP);
+    const auto stopped_at = std::chrono::steady_clock::now();
+    const auto st = span.motion->wait(60);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped_at).count();
+    span.sections[1]->signal(SIGCONT);
+    ASSERT_TRUE(Process::exited_with(st, 3)) << span.motion->log();
+    EXPECT_NE(span.motion->log().find("section(s) 2 lost"), std::string::npos) << span.motion->log();
+    EXPECT_LT(seconds, 10.0) << "noticed after " << seconds << " s";
+    // The recorder ends by itself with every step up to the last complete one, none twice.
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    for (int id = 1; id <= 3; ++id) {
+        const auto rows = tools::valid_loads(read_section(f.dir / "rec", id));
+        ASSERT_GT(rows.size(), 300u);
+        for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(rows[i].step, static_cast<long long>(i)) << "section " << id;
+    }
+    for (auto& s : span.sections) s->signal(SIGTERM);
+}

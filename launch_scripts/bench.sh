@@ -12,6 +12,8 @@
 #   --out DIR      (default out/bench)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 steps=5000
 counts="1,2,4,8,16,32"
 domain=70
@@ -22,15 +24,14 @@ while (($#)); do
     --counts) counts="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 14; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
+windloads_prepare
 if ! command -v iox-roudi >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq iceoryx >/dev/null || echo "bench.sh: iceoryx not installable: no shared-memory figures" >&2
 fi
-bin="${WINDLOADS_BIN:-$here/build}"
 mkdir -p "$out"
 roudi_pid=""
 cleanup() { [[ -n "$roudi_pid" ]] && kill "$roudi_pid" 2>/dev/null; wait 2>/dev/null || true; }

@@ -15,6 +15,8 @@
 #   --domain N         DDS domain id (default 0)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 deck=tsurumi
 structure="$here/config/structures/tsurumi_section.yaml"
 factors="0.9,0.95,0.98,1.02,1.05,1.1"
@@ -29,12 +31,11 @@ while (($#)); do
     --seconds) seconds="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 17; exit 0 ;;
     *) echo "flutter.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
-bin="${WINDLOADS_BIN:-$here/build}"
+windloads_prepare
 mkdir -p "$out"
 "$bin/windloads-flutter" --deck "$deck" --structure "$structure" --speed-min 5 --speed-max 400 --table 0 \
   --csv "$out/frequency_domain.csv" | tee "$out/frequency_domain.txt"

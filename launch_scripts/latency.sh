@@ -11,6 +11,8 @@
 # ddsperf reports half the round trip; the table doubles it so both columns are round trips.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 steps=20000
 domain=40
 dds_config="$here/config/dds/loopback.xml"
@@ -21,12 +23,11 @@ while (($#)); do
     --domain) domain="$2"; shift 2 ;;
     --dds-config) dds_config="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 11; exit 0 ;;
     *) echo "latency.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
-bin="${WINDLOADS_BIN:-$here/build}"
+windloads_prepare
 mkdir -p "$out"
 export CYCLONEDDS_URI="file://$dds_config"
 

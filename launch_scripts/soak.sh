@@ -6,6 +6,8 @@
 # Usage: launch_scripts/soak.sh [--steps N] [--out DIR] [--domain N]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 steps=1000000
 out="$here/out/soak"
 domain=80
@@ -14,12 +16,11 @@ while (($#)); do
     --steps) steps="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 7; exit 0 ;;
     *) echo "soak.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
-bin="${WINDLOADS_BIN:-$here/build}"
+windloads_prepare
 mkdir -p "$out"
 rss() {  # resident memory [kB] of every windloads process of this domain's run
   for p in $(pgrep -f "windloads-(section|motion|record) --span" || true); do

@@ -18,6 +18,8 @@
 # Exit status: that of the motion node if it failed, else the recorder's (0 = every step recorded).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 span="$here/config/spans/akashi_8.yaml"
 out="$here/out/span"
 dds_config="$here/config/dds/loopback.xml"
@@ -34,12 +36,11 @@ while (($#)); do
     --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 19; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
-bin="${WINDLOADS_BIN:-$here/build}"
+windloads_prepare
 export CYCLONEDDS_URI="file://$dds_config"
 mkdir -p "$out/logs"
 

@@ -15,6 +15,8 @@
 # to fade: a few minutes in all.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 out="$here/out/network_validation"
 csv=""
 ks="0.2,0.5,1"
@@ -27,12 +29,11 @@ while (($#)); do
     --k) ks="$2"; shift 2 ;;
     --scheme) schemes="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 17; exit 0 ;;
     *) echo "validate.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
-bin="${WINDLOADS_BIN:-$here/build}"
+windloads_prepare
 csv="${csv:-$out/validation.csv}"
 runs="$out/runs"
 rm -rf "$runs"

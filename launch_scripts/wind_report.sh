@@ -9,6 +9,8 @@
 #   --out DIR        output folder (default out/wind_report)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# shellcheck source=launch_scripts/lib.sh
+source "$here/launch_scripts/lib.sh"
 span="$here/config/spans/akashi_8_turbulent.yaml"
 wind=()
 duration=7200
@@ -19,12 +21,11 @@ while (($#)); do
     --wind) wind=(--wind "$2"); shift 2 ;;
     --duration) duration="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) windloads_help 10; exit 0 ;;
     *) echo "wind_report.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-[[ "${WINDLOADS_SKIP_SETUP:-0}" == 1 ]] || "$here/launch_scripts/setup.sh" >/dev/null
-bin="${WINDLOADS_BIN:-$here/build}"
+windloads_prepare
 mkdir -p "$out"
 "$bin/windloads-gust" --span "$span" "${wind[@]}" --csv "$out" --duration "$duration"
 /usr/bin/python3 "$here/src/tools/plot_wind.py" "$out" | tee "$out/wind_statistics.txt"

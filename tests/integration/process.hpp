@@ -22,6 +22,10 @@ extern char** environ;
 
 namespace windloads::test_support {
 
+// Where the executables and the shipped configs are (compile definitions of the test target).
+inline const std::string kBin = WINDLOADS_BIN_DIR;
+inline const std::string kConfig = WINDLOADS_CONFIG_DIR;
+
 inline bool eventually(const std::function<bool()>& condition, double timeout_seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
     while (std::chrono::steady_clock::now() < deadline) {

@@ -20,8 +20,8 @@ using namespace windloads;
 using test_support::Process;
 
 namespace {
-const std::string kBin = WINDLOADS_BIN_DIR;
-const std::string kConfig = WINDLOADS_CONFIG_DIR;
+using test_support::kBin;
+using test_support::kConfig;
 const std::string kStructure = kConfig + "/structures/tsurumi_section.yaml";
 
 struct CoupledRun {

@@ -20,8 +20,8 @@ using test_support::Process;
 
 namespace {
 
-const std::string kBin = WINDLOADS_BIN_DIR;
-const std::string kConfig = WINDLOADS_CONFIG_DIR;
+using test_support::kBin;
+using test_support::kConfig;
 
 std::vector<tools::RecordedLoad> read_section(const fs::path& dir, int id) {
     return tools::read_load_csv((dir / ("section_" + std::to_string(id) + ".csv")).string());

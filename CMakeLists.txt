@@ -116,5 +116,18 @@ target_compile_definitions(windloads-flutter PRIVATE WINDLOADS_CONFIG_DIR="${PRO
 add_executable(windloads-client-example src/client/example_client.c)
 target_link_libraries(windloads-client-example PRIVATE windloads_client m)
 
+# Fuzz targets (libFuzzer): configure a separate build with clang and -DWINDLOADS_FUZZ=ON
+# (launch_scripts/fuzz.sh does).
+option(WINDLOADS_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(WINDLOADS_FUZZ)
+  foreach(target deck_yaml section_samples)
+    add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE windloads_nodes)
+    target_compile_definitions(fuzz_${target} PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+    target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
+
 enable_testing()
 add_subdirectory(tests)

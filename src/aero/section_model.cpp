@@ -28,6 +28,9 @@ namespace {
 // Steps that differ by less than this relative amount are one step size: time stamps carry
 // rounding (t ~ 1e3 s in doubles is good to ~1e-13 s), far below any physical difference.
 constexpr double kSameStepTolerance = 1e-9;
+constexpr double kMinimumStep = 1e-12;  // [semichords]
+constexpr double kMaximumRotation = 2.0 * 3.14159265358979323846;  // [rad] from the static angle
+constexpr double kMaximumDisplacement = 1e4;                          // [m]
 
 bool same_step(double a, double b) { return std::abs(a - b) <= kSameStepTolerance * std::max(std::abs(a), std::abs(b)); }
 
@@ -90,10 +93,20 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
     for (double f : fields) {
         if (!std::isfinite(f)) return invalid_loads(status::non_finite_input);
     }
+    // Finite but outside anything a deck does (a rotation beyond a turn, speeds beyond 1000 U):
+    // a linear memory fed such a value would carry it, or its overflow, into every later load.
+    const double U = p_.mean_wind_speed;
+    if (std::abs(in.alpha - p_.static_angle) > kMaximumRotation || std::abs(in.hdot) > 1e3 * U || std::abs(in.w) > 1e3 * U ||
+        std::abs(in.u) > 1e3 * U || std::abs(in.h) > kMaximumDisplacement || std::abs(in.alphadot) > 1e6) {
+        return invalid_loads(status::implausible_input);
+    }
     double ds = 0.0;
     if (state.started) {
         if (!(in.time > state.time)) return invalid_loads(status::time_not_increasing);
         ds = dimensionless_time(in.time - state.time);
+        // Time stamps closer than 1e-12 semichords (or a difference that overflows) are no step:
+        // the update weights would underflow to 0/0.
+        if (!(ds >= kMinimumStep && std::isfinite(ds))) return invalid_loads(status::time_not_increasing);
     }
     const auto x = channel_inputs(in);
     std::array<double, channel_count> r{};
@@ -102,8 +115,11 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
         if (state.started) {
             const double previous = state.last_step;  // 0 on the second sample: linear weights
             if (!same_step(ds, state.weights_step) || !same_step(previous, state.weights_previous_step)) {
+                // The quadratic through samples spaced 1000 times unevenly is ill-conditioned: linear then.
+                const double ratio = previous / ds;
+                const bool even_enough = ratio > 1e-3 && ratio < 1e3;
                 for (std::size_t c = 0; c < channel_count; ++c) {
-                    state.weights[c] = step_weights(functions_[c], ds, previous, p_.interpolation);
+                    state.weights[c] = step_weights(functions_[c], ds, even_enough ? previous : 0.0, p_.interpolation);
                 }
                 state.weights_step = ds;
                 state.weights_previous_step = previous;

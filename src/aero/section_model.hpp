@@ -86,7 +86,8 @@ constexpr std::uint32_t angle_outside_validity = 1u << 0;  // load computed, the
 constexpr std::uint32_t non_finite_input = 1u << 1;        // load invalid, state untouched
 constexpr std::uint32_t time_not_increasing = 1u << 2;     // load invalid, state untouched
 constexpr std::uint32_t step_not_supported = 1u << 3;      // thesis scheme: step != its ds
-constexpr std::uint32_t invalid_mask = non_finite_input | time_not_increasing | step_not_supported;
+constexpr std::uint32_t implausible_input = 1u << 4;       // finite but absurd: load invalid, state untouched
+constexpr std::uint32_t invalid_mask = non_finite_input | time_not_increasing | step_not_supported | implausible_input;
 }  // namespace status
 
 struct SectionLoads {

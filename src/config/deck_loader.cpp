@@ -119,10 +119,12 @@ aero::DeckAerodynamics read_deck(const YAML::Node& root, const std::string& file
 }
 }  // namespace
 
-aero::DeckAerodynamics load_deck_file(const std::string& path) { return read_deck(parse_yaml_file(path), path); }
+aero::DeckAerodynamics load_deck_file(const std::string& path) {
+    return reading(path, [&] { return read_deck(parse_yaml_file(path), path); });
+}
 
 aero::DeckAerodynamics load_deck_text(const std::string& yaml, const std::string& display_name) {
-    return read_deck(parse_yaml_text(yaml, display_name), display_name);
+    return reading(display_name, [&] { return read_deck(parse_yaml_text(yaml, display_name), display_name); });
 }
 
 }  // namespace windloads::config

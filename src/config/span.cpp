@@ -81,7 +81,7 @@ const SectionConfig* SpanConfig::section(int id) const {
     return nullptr;
 }
 
-SpanConfig load_span_file(const std::string& path) {
+static SpanConfig load_span_file_unguarded(const std::string& path) {
     const YAML::Node root = parse_yaml_file(path);
     MapReader r(root, path, "");
     SpanConfig span;
@@ -281,6 +281,10 @@ motion::MotionTable load_motion_csv(const std::string& path) {
     }
     if (times.empty()) throw ConfigError(path + ": no motion samples");
     return motion::MotionTable(times, samples);
+}
+
+SpanConfig load_span_file(const std::string& path) {
+    return reading(path, [&] { return load_span_file_unguarded(path); });
 }
 
 }  // namespace windloads::config

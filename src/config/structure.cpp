@@ -4,7 +4,7 @@
 
 namespace windloads::config {
 
-StructureConfig load_structure_file(const std::string& path) {
+static StructureConfig load_structure_file_unguarded(const std::string& path) {
     const YAML::Node root = parse_yaml_file(path);
     MapReader r(root, path, "");
     StructureConfig c;
@@ -22,6 +22,10 @@ StructureConfig load_structure_file(const std::string& path) {
     }
     r.finish();
     return c;
+}
+
+StructureConfig load_structure_file(const std::string& path) {
+    return reading(path, [&] { return load_structure_file_unguarded(path); });
 }
 
 }  // namespace windloads::config

@@ -20,7 +20,7 @@ wind::ComponentSettings read_component(MapReader m) {
 }
 }  // namespace
 
-WindConfig load_wind_file(const std::string& path) {
+static WindConfig load_wind_file_unguarded(const std::string& path) {
     const YAML::Node root = parse_yaml_file(path);
     MapReader r(root, path, "");
     WindConfig w;
@@ -60,6 +60,10 @@ std::vector<wind::FieldPoint> field_points(const SpanConfig& span) {
     std::vector<wind::FieldPoint> points;
     for (const auto& s : span.sections) points.push_back({s.y, s.mean_wind_speed});
     return points;
+}
+
+WindConfig load_wind_file(const std::string& path) {
+    return reading(path, [&] { return load_wind_file_unguarded(path); });
 }
 
 }  // namespace windloads::config

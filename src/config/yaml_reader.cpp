@@ -60,7 +60,11 @@ YAML::Node MapReader::optional(const std::string& key) {
 
 void MapReader::finish() const {
     for (const auto& entry : node_) {
-        const auto key = entry.first.as<std::string>();
+        if (!entry.first.IsScalar()) {
+            throw ConfigError(location(file_, entry.first.Mark()) + ": " + (path_.empty() ? std::string("a key") : path_ + ": a key") +
+                              " must be a plain name");
+        }
+        const auto key = entry.first.Scalar();
         if (std::find(taken_.begin(), taken_.end(), key) == taken_.end()) {
             const YAML::Mark mark = entry.first.Mark();
             throw ConfigError(location(file_, mark) + ": " + key_path(key) + ": unknown key");

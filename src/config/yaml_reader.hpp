@@ -48,6 +48,16 @@ private:
     std::vector<std::string> taken_;
 };
 
+// Runs a loader; any yaml-cpp exception that escapes it becomes a ConfigError with its line.
+template <typename F>
+auto reading(const std::string& file, F&& load) -> decltype(load()) {
+    try {
+        return load();
+    } catch (const YAML::Exception& e) {
+        throw ConfigError(file + (e.mark.line >= 0 ? ":" + std::to_string(e.mark.line + 1) : std::string()) + ": " + e.msg);
+    }
+}
+
 // Value converters; `where` is the reader whose key `key` holds the node.
 double to_number(const YAML::Node& node, const MapReader& where, const std::string& key);
 std::vector<double> to_numbers(const YAML::Node& node, const MapReader& where, const std::string& key);

@@ -40,7 +40,8 @@ const char* kHeader =
     "# Units: time s; drag, lift N/m; moment N m/m; influence_length m; effective_angle rad; compute_time s.\n"
     "# Signs (Scanlan): drag positive downwind, lift positive DOWN, moment positive NOSE-UP.\n"
     "# Nodal force = load * influence_length.  status bits: 1 angle outside validity, 2 non-finite input\n"
-    "# (invalid), 4 time not increasing (invalid), 8 step not supported (invalid), 256 step gap, 512 gust unavailable.\n"
+    "# (invalid), 4 time not increasing (invalid), 8 step not supported (invalid), 16 implausible input (invalid),\n"
+    "# 256 step gap, 512 gust unavailable, 1024 rejected (invalid).\n"
     "step,iteration,time,drag,lift,moment,drag_quasi_static,lift_quasi_static,moment_quasi_static,"
     "drag_self_excited,lift_self_excited,moment_self_excited,drag_buffeting,lift_buffeting,moment_buffeting,"
     "influence_length,effective_angle,status,compute_time\n";

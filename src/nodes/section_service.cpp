@@ -96,7 +96,7 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
     const auto loads = m.iteration == windloads_MOTION_EXPLICIT ? model_.step(state_, input) : model_.trial(state_, input);
     const double compute = now_seconds() - start;
     if (!loads.valid()) {
-        ++counters_.non_finite_inputs;  // the step stays open: a corrected sample is accepted
+        ++counters_.non_finite_inputs;  // (or implausible) the step stays open: a corrected sample is accepted
     } else if (m.iteration == windloads_MOTION_EXPLICIT) {
         last_step_ = m.step;
         remember_commit();

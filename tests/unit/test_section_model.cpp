@@ -314,3 +314,32 @@ TEST(SectionModel, SteadyInitialHistoryHasNoStartUpTransient) {
         }
     }
 }
+
+TEST(SectionModel, ImplausibleInputsAndVanishingStepsAreRejectedAndLeaveStateClean) {
+    // Found by the fuzz target: alpha = -1.8e306 rad was accepted and later loads became inf; a
+    // step of 5e-324 s made the quadratic weights 0 * inf.
+    const aero::SectionModel model(akashi_section());
+    auto state = model.initial_state();
+    auto clean = model.initial_state();
+    for (int n = 0; n < 100; ++n) {
+        model.step(state, busy_input(model, n));
+        model.step(clean, busy_input(model, n));
+    }
+    const auto before = state;
+    for (auto bad : {&aero::SectionInput::alpha, &aero::SectionInput::hdot, &aero::SectionInput::w, &aero::SectionInput::u,
+                     &aero::SectionInput::h}) {
+        auto in = busy_input(model, 100);
+        in.*bad = 1e306;
+        const auto loads = model.step(state, in);
+        EXPECT_TRUE(loads.status & aero::status::implausible_input);
+        EXPECT_FALSE(loads.valid());
+        EXPECT_TRUE(test_support::same_bits(state, before));
+    }
+    auto tiny = busy_input(model, 99);
+    tiny.time = std::nextafter(tiny.time, 1e9);  // one ulp later: no step
+    EXPECT_TRUE(model.step(state, tiny).status & aero::status::time_not_increasing);
+    EXPECT_TRUE(test_support::same_bits(state, before));
+    for (int n = 100; n < 200; ++n) {
+        ASSERT_TRUE(test_support::same_bits(model.step(state, busy_input(model, n)), model.step(clean, busy_input(model, n))));
+    }
+}

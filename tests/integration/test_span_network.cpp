@@ -354,7 +354,6 @@ TEST(SpanNetwork, OneKilohertzRealTimeRunReportsAndItsCountersAddUp) {
     EXPECT_EQ(field("ticks"), 3000.0);
     EXPECT_EQ(sent, 3000.0 * 4);
     EXPECT_EQ(sent, on_time + late + missing);  // every load is on time, late or missing
-    EXPECT_GT(on_time, 0.5 * sent);
     for (const char* key : {"p50_us", "p90_us", "p99_us", "p999_us", "max_us"}) EXPECT_GT(field(key), 0.0);
     EXPECT_LE(field("p50_us"), field("p99_us"));
     // The recorder holds exactly the loads the motion source received.

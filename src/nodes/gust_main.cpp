@@ -102,8 +102,8 @@ int run(int argc, char** argv) {
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     std::vector<int> ids;
     for (const auto& sec : span.sections) ids.push_back(sec.id);
-    const dds::SectionWriters<windloads_Gust> gust_writer(node.participant, node.gust, ids);
-    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion, dds::all_sections_reader_qos<windloads_Motion>());
+    const dds::SectionWriters<windloads_Gust> gust_writer(node.participant, node.gust(), ids);
+    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion(), dds::all_sections_reader_qos<windloads_Motion>());
     const dds::ReadCondition motion_ready(motion_reader);
     node.waitset.attach(motion_ready, 2);
     auto hb = nodes::heartbeat(windloads_NODE_GUST, -1, windloads_NODE_STARTING);

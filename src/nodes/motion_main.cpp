@@ -94,8 +94,8 @@ int run(int argc, char** argv) {
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     std::vector<int> ids;
     for (const auto& sec : span.sections) ids.push_back(sec.id);
-    const dds::SectionWriters<windloads_Motion> motion_writer(node.participant, node.motion, ids);
-    const dds::Reader<windloads_Load> load_reader(node.participant, node.load);
+    const dds::SectionWriters<windloads_Motion> motion_writer(node.participant, node.motion(), ids);
+    const dds::Reader<windloads_Load> load_reader(node.participant, node.load());
     const dds::ReadCondition load_ready(load_reader);
     node.waitset.attach(load_ready, 2);
     const auto& waitset = node.waitset;

@@ -17,10 +17,8 @@
 namespace windloads::nodes {
 
 NodeContext::NodeContext(const config::SpanConfig& span, int domain, dds::ShutdownSignal& signal)
-    : participant(static_cast<dds_domainid_t>(domain)),
-      motion(participant, span.topics.motion),
-      gust(participant, span.topics.gust),
-      load(participant, span.topics.load),
+    : names(span.topics),
+      participant(static_cast<dds_domainid_t>(domain)),
       heartbeat(participant, span.topics.heartbeat),
       heartbeat_writer(participant, heartbeat),
       heartbeat_reader(participant, heartbeat),
@@ -50,6 +48,21 @@ windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads
     hb.state = state;
     hb.last_step = -1;
     return hb;
+}
+
+const dds::Topic<windloads_Motion>& NodeContext::motion() {
+    if (!motion_topic) motion_topic.emplace(participant, names.motion);
+    return *motion_topic;
+}
+
+const dds::Topic<windloads_Gust>& NodeContext::gust() {
+    if (!gust_topic) gust_topic.emplace(participant, names.gust);
+    return *gust_topic;
+}
+
+const dds::Topic<windloads_Load>& NodeContext::load() {
+    if (!load_topic) load_topic.emplace(participant, names.load);
+    return *load_topic;
 }
 
 void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,10 +32,17 @@ using cli::run_main;
 struct NodeContext {
     NodeContext(const config::SpanConfig& span, int domain, dds::ShutdownSignal& signal);
     static constexpr std::intptr_t kShutdown = 0, kHeartbeat = 1;
+    // The data topics are created on first use: with DDS Security a node may only create the
+    // topics its permissions name.
+    const dds::Topic<windloads_Motion>& motion();
+    const dds::Topic<windloads_Gust>& gust();
+    const dds::Topic<windloads_Load>& load();
+
+    config::TopicNames names;
     dds::Participant participant;
-    dds::Topic<windloads_Motion> motion;
-    dds::Topic<windloads_Gust> gust;
-    dds::Topic<windloads_Load> load;
+    std::optional<dds::Topic<windloads_Motion>> motion_topic;
+    std::optional<dds::Topic<windloads_Gust>> gust_topic;
+    std::optional<dds::Topic<windloads_Load>> load_topic;
     dds::Topic<windloads_Heartbeat> heartbeat;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;

@@ -79,7 +79,7 @@ int run(int argc, char** argv) {
     }
 
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Reader<windloads_Load> load_reader(node.participant, node.load);
+    const dds::Reader<windloads_Load> load_reader(node.participant, node.load());
     const dds::ReadCondition load_ready(load_reader);
     node.waitset.attach(load_ready, 2);
     const auto& waitset = node.waitset;

@@ -89,15 +89,15 @@ int run(int argc, char** argv) {
     nodes::configure_realtime("windloads-section", static_cast<int>(args.integer("--rt-priority", 0)),
                               static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion,
+    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion(),
                                                       dds::section_reader_qos<windloads_Motion>(section->id));
-    const dds::Writer<windloads_Load> load_writer(node.participant, node.load);
+    const dds::Writer<windloads_Load> load_writer(node.participant, node.load());
     const dds::ReadCondition motion_ready(motion_reader);
     node.waitset.attach(motion_ready, 2);
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
     std::unique_ptr<dds::ReadCondition> gust_ready;
     if (span.gust_from_dds) {
-        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust,
+        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust(),
                                                                     dds::section_reader_qos<windloads_Gust>(section->id));
         gust_ready = std::make_unique<dds::ReadCondition>(*gust_reader);
         node.waitset.attach(*gust_ready, 3);

@@ -12,6 +12,8 @@
 #   --dds-config FILE  Cyclone DDS XML (default config/dds/loopback.xml)
 #   --steps N, --pacing MODE   passed to windloads-motion
 #   --no-plot          skip the PNG of the recorded loads
+#   --secure DIR       DDS Security with the material of launch_scripts/make_certs.sh DIR
+#                      (config/dds/secure.xml, one identity per node role)
 #   --solver "ARGS"    the time master is windloads-solver --span FILE ARGS (a structural solver
 #                      coupled to the sections) instead of the forced-motion node; no recorder
 #                      (the solver's --out has the loads)
@@ -27,6 +29,7 @@ domain=()
 motion_args=()
 plot=1
 solver=""
+secure=""
 while (($#)); do
   case "$1" in
     --span) span="$2"; shift 2 ;;
@@ -36,11 +39,17 @@ while (($#)); do
     --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
-    -h|--help) windloads_help 19; exit 0 ;;
+    --secure) secure="$2"; shift 2 ;;
+    -h|--help) windloads_help 20; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 windloads_prepare
+if [[ -n "$secure" ]]; then
+  [[ -f "$secure/ca_cert.pem" ]] || { echo "span.sh: no security material in $secure (launch_scripts/make_certs.sh)" >&2; exit 2; }
+  dds_config="$here/config/dds/secure.xml"
+  export WINDLOADS_CERTS="$(cd "$secure" && pwd)"
+fi
 export CYCLONEDDS_URI="file://$dds_config"
 mkdir -p "$out/logs"
 
@@ -69,23 +78,23 @@ gust_source=$("$bin/windloads-motion" --span "$span" --gust-source)
 echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
 record_pid=""
 if [[ -z "$solver" ]]; then
-  "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
+  WINDLOADS_ROLE=recorder "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
   record_pid=$!
   pids+=("$record_pid")
 fi
 for id in $sections; do
-  "$bin/windloads-section" --span "$span" --section "$id" "${domain[@]}" >"$out/logs/section_$id.log" 2>&1 &
+  WINDLOADS_ROLE=section "$bin/windloads-section" --span "$span" --section "$id" "${domain[@]}" >"$out/logs/section_$id.log" 2>&1 &
   pids+=($!)
 done
 if [[ "$gust_source" == dds ]]; then
-  "$bin/windloads-gust" --span "$span" --quiet "${domain[@]}" >"$out/logs/gust.log" 2>&1 &
+  WINDLOADS_ROLE=gust "$bin/windloads-gust" --span "$span" --quiet "${domain[@]}" >"$out/logs/gust.log" 2>&1 &
   pids+=($!)
 fi
 if [[ -n "$solver" ]]; then
   # shellcheck disable=SC2086  # ARGS is a word list by design
-  "$bin/windloads-solver" --span "$span" "${domain[@]}" $solver > >(tee "$out/logs/solver.log") 2>&1 &
+  WINDLOADS_ROLE=motion "$bin/windloads-solver" --span "$span" "${domain[@]}" $solver > >(tee "$out/logs/solver.log") 2>&1 &
 else
-  "$bin/windloads-motion" --span "$span" --wait-recorder "${domain[@]}" "${motion_args[@]}" \
+  WINDLOADS_ROLE=motion "$bin/windloads-motion" --span "$span" --wait-recorder "${domain[@]}" "${motion_args[@]}" \
     > >(tee "$out/logs/motion.log") 2>&1 &
 fi
 motion_pid=$!

@@ -20,7 +20,8 @@ target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp
-  integration/test_fit_tool.cpp integration/test_coupling_network.cpp integration/test_multihost.cpp)
+  integration/test_fit_tool.cpp integration/test_coupling_network.cpp integration/test_multihost.cpp
+  integration/test_security.cpp)
 target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds windloads_client windloads_structure
   GTest::gtest_main)
 target_compile_definitions(windloads-integration-tests PRIVATE

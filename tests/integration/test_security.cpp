@@ -1,0 +1,63 @@
+// DDS Security with real processes: the material from launch_scripts/make_certs.sh, the config
+// config/dds/secure.xml; intruders without the CA, without permission, or without security.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "process.hpp"
+
+namespace fs = std::filesystem;
+using namespace windloads;
+using test_support::kBin;
+using test_support::kConfig;
+using test_support::Process;
+
+namespace {
+std::vector<std::string> as(const std::string& certs, const std::string& role, const std::string& config,
+                            std::vector<std::string> command) {
+    std::vector<std::string> argv{"/usr/bin/env", "WINDLOADS_CERTS=" + certs, "WINDLOADS_ROLE=" + role,
+                                  "CYCLONEDDS_URI=file://" + config};
+    argv.insert(argv.end(), command.begin(), command.end());
+    return argv;
+}
+}  // namespace
+
+TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
+    const fs::path dir = fs::temp_directory_path() / ("windloads_sec_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string script = std::string(WINDLOADS_SOURCE_DIR) + "/launch_scripts/make_certs.sh";
+    ASSERT_TRUE(Process::exited_with(Process({"/bin/bash", script, (dir / "ours").string()}, (dir / "ours.log").string()).wait(120), 0));
+    ASSERT_TRUE(Process::exited_with(
+        Process({"/bin/bash", script, (dir / "theirs").string(), "--ca-name", "another CA"}, (dir / "theirs.log").string()).wait(120), 0));
+    const auto span = dir / "span.yaml";
+    std::ofstream(span) << "name: secure\ndds: {domain_id: 36}\ntime_step: 0.01\nsteps: 200\n"
+                        << "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, frequency_hz: 0.3, timeout_s: 3}\nsections:\n"
+                        << "  - {id: 1, y: 0, deck: " << kConfig << "/decks/akashi.yaml, influence_length: 50, mean_wind_speed: 40}\n";
+    const std::string secure = kConfig + "/dds/secure.xml", plain = kConfig + "/dds/loopback.xml";
+    const std::string ours = (dir / "ours").string(), theirs = (dir / "theirs").string();
+    Process section(as(ours, "section", secure, {kBin + "/windloads-section", "--span", span.string(), "--section", "1"}),
+                    (dir / "section.log").string());
+    auto motion = [&](const std::string& certs, const std::string& role, const std::string& config, const std::string& name) {
+        Process m(as(certs, role, config, {kBin + "/windloads-motion", "--span", span.string(), "--quiet"}), (dir / (name + ".log")).string());
+        const auto st = m.wait(120);
+        return std::make_pair(st, m.log());
+    };
+    // A certificate from another CA: authentication fails, the section never answers.
+    auto [other_ca, other_log] = motion(theirs, "motion", secure, "other_ca");
+    EXPECT_TRUE(Process::exited_with(other_ca, 3)) << other_log;
+    // Our CA, but the recorder's permissions: writing Motion is refused.
+    auto [no_write, no_write_log] = motion(ours, "recorder", secure, "no_write");
+    EXPECT_TRUE(Process::exited_with(no_write, 1)) << no_write_log;
+    EXPECT_NE(no_write_log.find("Not Allowed By Security"), std::string::npos) << no_write_log;
+    // No security at all: nothing to discover.
+    auto [insecure, insecure_log] = motion(ours, "motion", plain, "insecure");
+    EXPECT_TRUE(Process::exited_with(insecure, 3)) << insecure_log;
+    // The rightful motion source: every step answered; the section saw its 200 samples and no others.
+    auto [ok, ok_log] = motion(ours, "motion", secure, "ok");
+    ASSERT_TRUE(Process::exited_with(ok, 0)) << ok_log;
+    ASSERT_TRUE(Process::exited_with(section.wait(60), 0)) << section.log();
+    EXPECT_NE(section.log().find("windloads-section 1: 200 samples"), std::string::npos) << section.log();
+    fs::remove_all(dir);
+}

@@ -50,20 +50,17 @@ windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads
     return hb;
 }
 
-const dds::Topic<windloads_Motion>& NodeContext::motion() {
-    if (!motion_topic) motion_topic.emplace(participant, names.motion);
-    return *motion_topic;
+namespace {
+template <typename T>
+const dds::Topic<T>& created(std::optional<dds::Topic<T>>& topic, const dds::Participant& participant, const std::string& name) {
+    if (!topic) topic.emplace(participant, name);
+    return *topic;
 }
+}  // namespace
 
-const dds::Topic<windloads_Gust>& NodeContext::gust() {
-    if (!gust_topic) gust_topic.emplace(participant, names.gust);
-    return *gust_topic;
-}
-
-const dds::Topic<windloads_Load>& NodeContext::load() {
-    if (!load_topic) load_topic.emplace(participant, names.load);
-    return *load_topic;
-}
+const dds::Topic<windloads_Motion>& NodeContext::motion() { return created(motion_topic, participant, names.motion); }
+const dds::Topic<windloads_Gust>& NodeContext::gust() { return created(gust_topic, participant, names.gust); }
+const dds::Topic<windloads_Load>& NodeContext::load() { return created(load_topic, participant, names.load); }
 
 void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();

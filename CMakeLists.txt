@@ -66,7 +66,7 @@ add_library(windloads_cli src/cli/args.cpp)
 target_link_libraries(windloads_cli PUBLIC windloads_config)
 
 # Validation experiments (pure, no files).
-add_library(windloads_tools src/tools/forced_oscillation.cpp src/tools/span_records.cpp)
+add_library(windloads_tools src/tools/forced_oscillation.cpp src/tools/load_csv.cpp src/tools/span_records.cpp)
 target_link_libraries(windloads_tools PUBLIC windloads_aero windloads_config Eigen3::Eigen)
 
 add_executable(windloads-validate src/tools/validate_main.cpp src/tools/published_results.cpp)
@@ -102,6 +102,7 @@ foreach(node section motion record gust)
   add_executable(windloads-${node} src/nodes/${node}_main.cpp)
   target_link_libraries(windloads-${node} PRIVATE windloads_nodes)
 endforeach()
+target_link_libraries(windloads-record PRIVATE windloads_tools)  # the record file format
 
 # The client library for structural solvers (C++ and C interfaces) and its minimal C example.
 add_library(windloads_client src/client/client.cpp src/client/client_c.cpp)

@@ -5,12 +5,15 @@
 #
 # Usage: launch_scripts/span.sh [--span FILE] [--out DIR] [--domain N] [--dds-config FILE]
 #                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
+#                               [--wait-for-restart] [--secure DIR]
 #                               [--solver "ARGS"]
 #   --span FILE        span config (default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
 #   --domain N         DDS domain id (default: the span's)
 #   --dds-config FILE  Cyclone DDS XML (default config/dds/loopback.xml)
 #   --steps N, --pacing MODE   passed to windloads-motion
+#   --wait-for-restart passed to windloads-motion: a node that dies (the recorder, the gust
+#                      generator) is waited for while you restart it with --resume
 #   --no-plot          skip the PNG of the recorded loads
 #   --secure DIR       DDS Security with the material of launch_scripts/make_certs.sh DIR
 #                      (config/dds/secure.xml, one identity per node role)
@@ -37,6 +40,7 @@ while (($#)); do
     --domain) domain=(--domain "$2"); shift 2 ;;
     --dds-config) dds_config="$2"; shift 2 ;;
     --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
+    --wait-for-restart) motion_args+=("$1"); shift ;;
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;

@@ -14,14 +14,15 @@ add_executable(windloads-unit-tests
   unit/test_flutter_csv.cpp
   unit/test_wind_field.cpp
   unit/test_wind_config.cpp
-  unit/test_coupling.cpp)
+  unit/test_coupling.cpp
+  unit/test_load_csv.cpp)
 target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_config windloads_fit windloads_wind windloads_structure GTest::gtest_main)
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp
   integration/test_fit_tool.cpp integration/test_coupling_network.cpp integration/test_multihost.cpp
-  integration/test_security.cpp)
+  integration/test_security.cpp integration/test_restarts.cpp)
 target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds windloads_client windloads_structure
   GTest::gtest_main)
 target_compile_definitions(windloads-integration-tests PRIVATE

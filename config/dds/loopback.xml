@@ -25,6 +25,10 @@
       <NackDelay>1ms</NackDelay>
       <!-- Bigger receive buffers drop fewer packets in bursts (up to the kernel's rmem_max). -->
       <SocketReceiveBufferSize min="default" max="4MB"/>
+      <!-- A section's Load writer must not block while a dead recorder is still counted as a
+           reader (until its lease ends): room for the motion source's recorder window
+           (4096 loads of ~200 B, see windloads-record - -help) in unacknowledged loads. -->
+      <Watermarks><WhcHigh>4MB</WhcHigh></Watermarks>
     </Internal>
   </Domain>
 </CycloneDDS>

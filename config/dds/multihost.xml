@@ -19,5 +19,8 @@
         <Peer address="HOST_B_ADDRESS"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <Watermarks><WhcHigh>4MB</WhcHigh></Watermarks>  <!-- see loopback.xml -->
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -11,6 +11,7 @@
       <HeartbeatInterval min="2ms" minsched="5ms">5ms</HeartbeatInterval>
       <NackDelay>1ms</NackDelay>
       <SocketReceiveBufferSize min="default" max="4MB"/>
+      <Watermarks><WhcHigh>4MB</WhcHigh></Watermarks>  <!-- see loopback.xml -->
     </Internal>
     <Security>
       <Authentication>

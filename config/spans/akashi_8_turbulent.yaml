@@ -11,7 +11,8 @@ steps: 3000
 gust:
   source: dds
   wind: open_terrain     # config/wind/open_terrain.yaml
-  timeout_s: 5
+  # no timeout_s: a motion waits for its gust (a restarted generator fills in); with timeout_s a
+  # section uses zero gust after that long, flagged 512 (for real-time rigs)
 model:
   memory: exact
   interpolation: quadratic

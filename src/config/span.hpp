@@ -65,7 +65,9 @@ struct SpanConfig {
     long steps = 0;
     bool gust_from_dds = false;
     std::string wind_file;      // gust.wind: the wind config the gust node synthesises
-    double gust_timeout = 1.0;  // [s] a section waits this long for gust samples covering a motion
+    // [s] how long a section waits for the gust covering a motion before it uses zero gust (and
+    // flags it); none: it waits as long as it takes (a restarted gust node fills the gap).
+    std::optional<double> gust_timeout;
     aero::GustAdmittance gust_admittance = aero::GustAdmittance::wagner_type;
     bool along_wind_gust_terms = true;
     bool vertical_gust_drag_terms = true;

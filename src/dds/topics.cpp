@@ -29,6 +29,22 @@ Qos load_qos() {
     return q;
 }
 
+Qos load_writer_qos() {
+    Qos q = load_qos();
+    dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+    // Keep-all history (flow control, nothing dropped); what a late-joining reader is given: the
+    // last kLoadHistoryDepth loads of every section (instance).
+    dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_LAST, kLoadHistoryDepth, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+    return q;
+}
+
+Qos recorder_load_reader_qos() {
+    Qos q = load_qos();
+    dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+    return q;
+}
+
 Qos heartbeat_qos() {
     Qos q = reliable_volatile();
     dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);

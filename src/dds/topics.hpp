@@ -18,8 +18,19 @@ Qos motion_qos();
 // and its samples wait in the section's buffer.
 Qos gust_qos();
 // Load: reliable and keep-all: the recorder must keep every load; the writer is throttled by
-// reliable flow control instead of dropping.  Volatile.
+// reliable flow control instead of dropping.  Volatile for the topic and its readers, but the
+// section's writer is transient-local (load_writer_qos) and keeps its last kLoadHistoryDepth
+// loads per section after every reader has acknowledged them: a recorder restarted after a
+// crash (its reader asks for them, recorder_load_reader_qos) gets them again and fills the rows
+// it had not yet written.  Every other reader sees only new loads.
 Qos load_qos();
+Qos load_writer_qos();
+Qos recorder_load_reader_qos();
+constexpr int kLoadHistoryDepth = 8192;
+// A lock-step source runs at most this many steps ahead of the recorder's last written step, so a
+// restarted recorder finds every load it lacks in the writers' history (half of it: a margin for
+// trials and for the recorder's heartbeat period).
+constexpr long kRecorderWindowSteps = kLoadHistoryDepth / 2;
 // Heartbeat: keep-last 1 per node; liveliness (automatic, 3 s lease) and a 3 s deadline tell a
 // silent or dead node.  Only here, not on the data topics: a data deadline would fire whenever a
 // structural solver takes long over a step, which is not a fault.

@@ -20,8 +20,10 @@ coherence and seed from a wind config, config/wind/*.yaml; positions and mean sp
 span) and publishes time-stamped Gust samples for every section on the Gust topic, running
 ahead of the motion source by the wind config's lead_time (never more than the topic's history,
 never behind): it follows the latest Motion time it sees, or the wall clock with --real-time.
-The field is a pure function of (configs, seed, step): a restarted node resumes it exactly
-(--start-time). Ends when the motion source finishes, at --duration, or on SIGINT/SIGTERM.
+The field is a pure function of (configs, seed, step): a restarted node resumes it exactly, at
+a time given (--start-time) or, joining a running span, at the motion source's current step
+(--resume; the sections' motions wait for their gust meanwhile). Ends when the motion source
+finishes, at --duration, or on SIGINT/SIGTERM.
 
 Options:
   --span FILE          span configuration (its gust.wind names the wind config)
@@ -30,7 +32,9 @@ Options:
                        --duration (default: the wind config's), with the targets
                        (targets_psd.csv, targets_coherence.csv, targets_sigma.csv), and exit
   --duration S         seconds of field to produce
-  --start-time T       first sample at time T (resume after a restart)
+  --start-time T       first sample at time T
+  --resume             join a running span (after a crash): first sample at the motion source's
+                       current step, learnt from its heartbeat (waits up to the span's timeout)
   --real-time          pace by the wall clock instead of by the motion source
   --domain N           DDS domain id (default: the span's dds.domain_id)
   --dds-config FILE    Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
@@ -81,7 +85,7 @@ int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
     const nodes::Args args(argc, argv, kUsage,
                            {"--span", "--wind", "--csv", "--duration", "--start-time", "--domain", "--dds-config"},
-                           {"--real-time", "--quiet"});
+                           {"--real-time", "--quiet", "--resume"});
     const auto span = nodes::load_span(args);
     const std::string wind_file = args.value("--wind", span.wind_file);
     if (wind_file.empty()) throw nodes::UsageError("no wind config: give --wind or the span's gust.wind");
@@ -90,7 +94,7 @@ int run(int argc, char** argv) {
     const double dt = wind.field.time_step;
     const double duration = args.number("--duration", wind.duration);
     const double start_time = args.number("--start-time", 0.0);
-    const auto first = static_cast<std::int64_t>(std::llround(start_time / dt));
+    auto first = static_cast<std::int64_t>(std::llround(start_time / dt));
     const bool quiet = args.has("--quiet");
 
     if (args.has("--csv")) {
@@ -119,9 +123,24 @@ int run(int argc, char** argv) {
     }
 
     nodes::MotionSourceWatch source;
+    if (args.has("--resume")) {
+        // The source's heartbeat (once a second, also while it waits for the sections) gives the
+        // step it has published: the sections need the field from that step's time on.
+        const double timeout = std::max(span.motion.timeout, 5.0);
+        if (!nodes::wait_until(node.waitset, signal, timeout, [&] {
+                source.take(node.heartbeat_reader);
+                return source.heard();
+            })) {
+            if (signal.requested()) return nodes::kExitOk;
+            std::fprintf(stderr, "windloads-gust: --resume: no heartbeat from the motion source after %.0f s\n", timeout);
+            return nodes::kExitPeerTimeout;
+        }
+        first = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::floor(static_cast<double>(source.latest_step()) * span.time_step / dt)));
+        if (!quiet) std::fprintf(stderr, "windloads-gust: resuming at t = %.3f s (motion step %lld)\n", static_cast<double>(first) * dt, source.latest_step());
+    }
     std::vector<windloads_Motion> motions;
     std::vector<wind::GustValue> values;
-    double motion_time = start_time;
+    double motion_time = static_cast<double>(first) * dt;
     const double wall_start = nodes::now_seconds();
     const std::int64_t last = duration > 0.0 ? first + static_cast<std::int64_t>(std::llround(duration / dt)) : INT64_MAX;
     std::int64_t n = first;
@@ -135,7 +154,8 @@ int run(int argc, char** argv) {
         }
         source.take(node.heartbeat_reader);
         if (source.done(true)) break;
-        const double horizon = (args.has("--real-time") ? start_time + nodes::now_seconds() - wall_start : motion_time) + wind.lead_time;
+        motion_time = std::max(motion_time, static_cast<double>(source.latest_step()) * span.time_step);
+        const double horizon = (args.has("--real-time") ? static_cast<double>(first) * dt + nodes::now_seconds() - wall_start : motion_time) + wind.lead_time;
         for (; n < last && static_cast<double>(n) * dt <= horizon; ++n) {
             field.sample(n, values);
             for (std::size_t i = 0; i < n_sections; ++i) {

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -15,6 +16,8 @@ using namespace windloads;
 
 namespace {
 
+static_assert(dds::kRecorderWindowSteps == 4096, "--help gives the window");
+
 const char* kUsage = R"(Usage: windloads-motion --span FILE [options]
 
 The time master of a span: publishes the forced motion of every section (harmonic rotation or
@@ -24,7 +27,8 @@ block says) on the Motion topic, step by step, and collects the sections' loads.
 Pacing:
   lock_step   step n+1 goes out only when every section's valid load for step n has arrived;
               a section silent for longer than the span's motion.timeout_s ends the run with a
-              message naming it (exit 3).
+              message naming it (exit 3), and so does one that loses its heartbeat (3 s), or the
+              gust generator when the span's gust comes over DDS.
   fixed_rate  real time: one step every 1/rate_hz seconds of wall clock, never waiting for a
               section; a load that comes after the next tick is late, a tick not answered by
               every section before the next one is missed. Counted in the heartbeat; a summary
@@ -39,9 +43,12 @@ Options:
   --steps N              number of steps (default: the span's 'steps')
   --pacing MODE          lock_step or fixed_rate (default: the span's)
   --rate HZ              fixed_rate step rate (default: the span's motion.rate_hz)
-  --wait-recorder        wait for a recorder before starting
-  --wait-for-restart     lock-step: when a section loses its heartbeat, keep waiting (up to the
-                         timeout) for it to come back instead of stopping at once
+  --wait-recorder        a recorded run: wait for the recorder before starting; lock-step, stay
+                         within 4096 steps of the step it has recorded (a restarted recorder finds
+                         every load it lacks); at the end, wait until it has every step
+  --wait-for-restart     lock-step: when a section, the gust generator or the recorder loses its
+                         heartbeat, keep waiting (up to the timeout) for it to come back (restarted
+                         with --resume) instead of stopping at once
   --inject-nan STEP      fault test: at STEP, send every section a NaN sample before the real one
   --latency-csv FILE     write the round trip of every step [s] to FILE
   --latency-report FILE  fixed rate: write the summary (counts, p50, p90, p99, p99.9, max) to FILE
@@ -104,16 +111,28 @@ int run(int argc, char** argv) {
 
     const std::size_t n_sections = span.sections.size();
     auto hb = nodes::heartbeat(windloads_NODE_MOTION, -1, windloads_NODE_STARTING);
-    hb_writer.write(hb);
+    // The heartbeat goes out once a second, also while the source waits (a gust generator that
+    // joins a running span learns the current step from it).
+    double next_beat = 0.0;
+    auto beat_if_due = [&] {
+        const double now = nodes::now_seconds();
+        if (now < next_beat) return;
+        hb_writer.write(hb);
+        next_beat = now + 1.0;
+    };
 
     // Discovery: every section (and the recorder) alive and matched.
     std::set<int> alive;
-    bool recorder_alive = !args.has("--wait-recorder");
+    const bool wait_recorder = args.has("--wait-recorder");
+    bool recorder_alive = !wait_recorder;
     bool gust_alive = !span.gust_from_dds;
     std::vector<windloads_Heartbeat> beats;
-    // Last heartbeat of every section: a section silent for longer than the heartbeat lease (3 s,
-    // a heartbeat a second) is lost - killed, stopped or cut off.
+    // The peers' last heartbeats: one silent for longer than the lease (3 s, a heartbeat a second)
+    // is lost - killed, stopped or cut off.  The recorder's carries the step it has recorded for
+    // every section.
     std::map<int, double> last_beat;
+    double recorder_beat = 0.0, gust_beat = 0.0;
+    long long recorded_through = -1;
     constexpr double kHeartbeatLease = 3.0;
     auto read_beats = [&] {
         beats.clear();
@@ -122,7 +141,9 @@ int run(int argc, char** argv) {
         for (const auto& b : beats) {
             if (b.node_kind == windloads_NODE_SECTION) last_beat[b.section_id] = now;
             if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING) alive.insert(b.section_id);
+            if (b.node_kind == windloads_NODE_RECORDER) recorder_beat = now, recorded_through = b.last_step;
             if (b.node_kind == windloads_NODE_RECORDER && b.state == windloads_NODE_RUNNING) recorder_alive = true;
+            if (b.node_kind == windloads_NODE_GUST) gust_beat = now;
             if (b.node_kind == windloads_NODE_GUST && b.state == windloads_NODE_RUNNING) gust_alive = true;
         }
     };
@@ -135,6 +156,7 @@ int run(int argc, char** argv) {
     };
     const double discovery_timeout = std::max(span.motion.timeout, 5.0);
     const bool discovered = nodes::wait_until(waitset, signal, discovery_timeout, [&] {
+        beat_if_due();
         read_beats();
         return alive.size() >= n_sections && recorder_alive && gust_alive && motion_writer.unmatched() == 0 &&
                load_reader.matched_writers() >= n_sections;
@@ -192,6 +214,55 @@ int run(int argc, char** argv) {
         return answered.size() >= n_sections;
     };
 
+    // Waits until ready(); returns "" then, else why not: the peers that lost their heartbeat
+    // (named at once, or with --wait-for-restart only if still lost at the timeout), or the timeout.
+    const bool wait_for_restart = args.has("--wait-for-restart");
+    auto await = [&](const std::function<bool()>& ready, const std::function<std::string()>& lost_peers) {
+        std::string lost;
+        bool announced = false;
+        const bool done = nodes::wait_until(waitset, signal, span.motion.timeout, [&] {
+            beat_if_due();
+            if (ready()) return true;
+            lost = lost_peers();
+            if (wait_for_restart) {
+                if (!lost.empty() && !announced) {  // an event, said even with --quiet
+                    std::fprintf(stderr, "windloads-motion: step %lld: %s lost (no heartbeat for 3 s); waiting up to %.0f s for a restart\n",
+                                 static_cast<long long>(hb.last_step), lost.c_str(), span.motion.timeout);
+                    announced = true;
+                }
+                lost.clear();
+                return false;
+            }
+            return !lost.empty();
+        });
+        if (done && lost.empty()) return std::string();
+        if (signal.requested()) return std::string("stopped by a signal");
+        if (lost.empty()) lost = lost_peers();
+        if (!lost.empty()) return lost + " lost (no heartbeat for 3 s)";
+        char text[64];
+        std::snprintf(text, sizeof text, "no answer after %.1f s", span.motion.timeout);
+        return std::string(text);
+    };
+    // Ends a lock-step run that cannot go on: every step before `step` is complete, and the
+    // recorder and the sections end by themselves keeping those.
+    auto stop_failed = [&](long step, const std::string& why) {
+        std::fprintf(stderr, "windloads-motion: step %ld: %s; stopping\n", step, why.c_str());
+        hb.state = windloads_NODE_FAILED;
+        hb.last_step = step - 1;
+        hb_writer.write(hb);
+        nodes::wait_until(waitset, signal, 0.3, [] { return false; });  // let the heartbeat go out
+        return nodes::kExitPeerTimeout;
+    };
+    auto recorder_lost = [&] {
+        return nodes::now_seconds() - recorder_beat > kHeartbeatLease ? std::string("the recorder") : std::string();
+    };
+    auto recorder_has = [&](long long step) {
+        return [&, step] {
+            read_beats();
+            return recorded_through >= step;
+        };
+    };
+
     // Fixed rate: per tick the send time, the answers so far and, once complete, the latency;
     // allocated before the first tick.
     struct Ticks {
@@ -239,44 +310,36 @@ int run(int argc, char** argv) {
             take_timed_loads(n);
             if (ticks.answered[static_cast<std::size_t>(n)] < n_sections) ++hb.missed_ticks;
         } else {
+            // A recorded run stays within the recorder's window: what the sections keep for a
+            // restarted recorder (see windloads-record --help).
+            if (wait_recorder) {
+                const auto why = await(recorder_has(n - dds::kRecorderWindowSteps), recorder_lost);
+                if (signal.requested()) break;
+                if (!why.empty()) return stop_failed(n, "waiting for the recorder: " + why + "; recorded up to step " + std::to_string(recorded_through));
+            }
             answered.clear();
             const double sent = nodes::now_seconds();
             publish_step(n);
-            // Wait for every load, unless a section that owes one has lost its heartbeat (then stop
-            // at once, or with --wait-for-restart keep waiting up to the timeout for it to come back).
-            std::string lost;
-            const bool complete = nodes::wait_until(waitset, signal, span.motion.timeout, [&] {
-                if (collect(n)) return true;
-                if (args.has("--wait-for-restart")) return false;
+            // Every section's load; a section that owes one, and the gust generator it may be
+            // waiting on, must keep their heartbeat.
+            const auto why = await([&] { return collect(n); }, [&] {
                 const double now = nodes::now_seconds();
-                lost.clear();
+                std::string lost;
                 for (const auto& sec : span.sections) {
                     if (!answered.count(sec.id) && now - last_beat[sec.id] > kHeartbeatLease) {
-                        lost += (lost.empty() ? "" : ", ") + std::to_string(sec.id);
+                        lost += (lost.empty() ? "section(s) " : ", ") + std::to_string(sec.id);
                     }
                 }
-                return !lost.empty();
+                if (span.gust_from_dds && now - gust_beat > kHeartbeatLease) lost += (lost.empty() ? "" : " and ") + std::string("the gust generator");
+                return lost;
             });
-            if (!complete || !lost.empty()) {
-                if (signal.requested()) break;
-                if (!lost.empty()) {
-                    std::fprintf(stderr, "windloads-motion: step %ld: section(s) %s lost (no heartbeat for %.0f s); stopping\n", n,
-                                 lost.c_str(), kHeartbeatLease);
-                } else {
-                    std::fprintf(stderr, "windloads-motion: step %ld: no load after %.1f s from section(s) %s\n", n,
-                                 span.motion.timeout, missing_sections(answered).c_str());
-                }
-                hb.state = windloads_NODE_FAILED;
-                hb.last_step = n - 1;  // the last step every section answered: a recorder keeps those
-                hb_writer.write(hb);
-                nodes::wait_until(waitset, signal, 0.3, [] { return false; });  // let the heartbeat go out
-                return nodes::kExitPeerTimeout;
-            }
+            if (signal.requested()) break;
+            if (!why.empty()) return stop_failed(n, why + "; no load from section(s) " + missing_sections(answered));
             round_trips.push_back(nodes::now_seconds() - sent);
         }
+        beat_if_due();
         const double now = nodes::now_seconds();
         if (now >= next_progress) {
-            hb_writer.write(hb);
             if (!quiet && pacing == config::Pacing::lock_step) {  // no logging between real-time ticks
                 std::fprintf(stderr, "windloads-motion: step %ld/%ld (%.0f steps/s)%s", n + 1, steps,
                              static_cast<double>(n + 1) / (now - start), isatty(2) ? "\r" : "\n");
@@ -297,6 +360,12 @@ int run(int argc, char** argv) {
             const double l = ticks.latency[static_cast<std::size_t>(k)];
             if (!std::isnan(l)) round_trips.push_back(l);
         }
+    }
+    // A recorded run ends once the recorder has every step: until then the sections keep what a
+    // restarted recorder would need.
+    if (wait_recorder && !signal.requested()) {
+        const auto why = await(recorder_has(n - 1), recorder_lost);
+        if (!why.empty() && !signal.requested()) return stop_failed(n, "waiting for the recorder: " + why + "; recorded up to step " + std::to_string(recorded_through));
     }
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = n - 1;

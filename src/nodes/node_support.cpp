@@ -66,6 +66,10 @@ void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();
     reader.take(beats_);
     for (const auto& b : beats_) {
+        if (b.node_kind == windloads_NODE_MOTION) {
+            heard_ = true;
+            latest_step_ = std::max<long long>(latest_step_, b.last_step);
+        }
         // FAILED (the source stopped on a lost section) ends the run as FINISHED does.
         if (b.node_kind == windloads_NODE_MOTION && (b.state == windloads_NODE_FINISHED || b.state == windloads_NODE_FAILED) &&
             !finished()) {

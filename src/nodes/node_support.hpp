@@ -65,11 +65,16 @@ public:
     void take(const dds::Reader<windloads_Heartbeat>& reader);
     bool finished() const { return last_step_ >= -1; }
     long long last_step() const { return last_step_; }
+    // The newest step the source has said it published (-1: none yet, or no heartbeat seen).
+    long long latest_step() const { return latest_step_; }
+    bool heard() const { return heard_; }
     bool done(bool handled_up_to_last_step) const;
 
 private:
     std::vector<windloads_Heartbeat> beats_;
     long long last_step_ = -2;  // -2: not finished; -1: finished before any step
+    long long latest_step_ = -1;
+    bool heard_ = false;
     double finished_at_ = 0.0;
 };
 

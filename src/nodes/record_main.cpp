@@ -3,16 +3,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "nodes/node_support.hpp"
+#include "tools/load_csv.hpp"
 
 using namespace windloads;
 namespace fs = std::filesystem;
 
 namespace {
+
+static_assert(dds::kLoadHistoryDepth == 8192 && dds::kRecorderWindowSteps == 4096, "--help gives these numbers");
 
 const char* kUsage = R"(Usage: windloads-record --span FILE --out DIR [options]
 
@@ -21,13 +26,21 @@ giving units and the sign convention. Checks that no step is missing or duplicat
 summary at the end. Only committed loads are recorded (explicit steps and commits; trials are
 not); after a rollback the steps committed again are recorded again, not counted as duplicates.
 Loads flagged invalid (non-finite input) are written too, with their status, but do not count
-as the step's load. Ends when the motion source has finished and every step it
-sent is recorded (or 5 s after it finished), or on SIGINT/SIGTERM.
+as the step's load; a rollback is written as a row with iteration -2. Ends when the motion source
+has finished and every step it sent is recorded (or 5 s after it finished), or on SIGINT/SIGTERM.
+
+Restart: a recorder that died (killed, crashed) is started again with --resume. It keeps the rows
+its files hold (a half-written last row is cut), takes again the loads the section nodes keep
+for a late recorder (their last 8192 per section) and appends exactly the ones after its last
+row: no row lost or written twice. Its heartbeat tells the motion source the step recorded for
+every section; a lock-step source started with --wait-recorder stays within 4096 steps of it, so
+it waits for a restarted recorder instead of running past what the sections keep.
 
 Options:
   --span FILE         span configuration (config/spans/*.yaml)
   --out DIR           output folder (created)
   --sections LIST     comma-separated section ids to record (default: all of the span)
+  --resume            append to the files in DIR after their last row (restart after a crash)
   --domain N          DDS domain id (default: the span's dds.domain_id)
   --dds-config FILE   Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
   --help              this text
@@ -35,26 +48,68 @@ Options:
 Exit status: 0 complete, 1 DDS or I/O failure, 2 bad option or config, 4 steps missing or duplicated.
 )";
 
-const char* kHeader =
-    "# windloads loads of one deck section, per unit span at the elastic centre.\n"
-    "# Units: time s; drag, lift N/m; moment N m/m; influence_length m; effective_angle rad; compute_time s.\n"
-    "# Signs (Scanlan): drag positive downwind, lift positive DOWN, moment positive NOSE-UP.\n"
-    "# Nodal force = load * influence_length.  status bits: 1 angle outside validity, 2 non-finite input\n"
-    "# (invalid), 4 time not increasing (invalid), 8 step not supported (invalid), 16 implausible input (invalid),\n"
-    "# 256 step gap, 512 gust unavailable, 1024 rejected (invalid).\n"
-    "step,iteration,time,drag,lift,moment,drag_quasi_static,lift_quasi_static,moment_quasi_static,"
-    "drag_self_excited,lift_self_excited,moment_self_excited,drag_buffeting,lift_buffeting,moment_buffeting,"
-    "influence_length,effective_angle,status,compute_time\n";
-
+// The bookkeeping of one section's file: the same for a row written now and for one read back
+// when resuming, so a resumed recorder's summary covers the whole file.
 struct SectionRecord {
     std::ofstream file;
     long long next_step = 0;  // the step expected next
     long long rows = 0, valid = 0, invalid = 0, missing = 0, duplicate = 0;
+    // Resuming: the file's last row.  The loads the writers hand again, up to and including this
+    // one, are in the file already.
+    std::optional<tools::RecordedLoad> resume_after;
+
+    void account(const tools::RecordedLoad& row) {
+        ++rows;
+        if (row.iteration == tools::kRollbackIteration) {
+            // The section went back to row.step: the steps after it will be committed again.
+            if (row.status & windloads_LOAD_INVALID_MASK) ++invalid;
+            else next_step = std::min(next_step, row.step + 1);
+            return;
+        }
+        if (!row.valid()) {
+            ++invalid;
+            return;
+        }
+        ++valid;
+        if (row.step < next_step) {
+            ++duplicate;
+        } else {
+            missing += row.step - next_step;
+            next_step = row.step + 1;
+        }
+    }
+
+    // A load handed again after a restart that the file already holds.
+    bool already_recorded(const tools::RecordedLoad& row) {
+        if (!resume_after) return false;
+        if (tools::same_row(row, *resume_after)) {
+            resume_after.reset();  // the file's last row: everything after it is new
+            return true;
+        }
+        if (row.step <= resume_after->step) return true;
+        resume_after.reset();  // the file's last row is older than what the writers keep: a gap
+        return false;
+    }
 };
+
+tools::RecordedLoad recorded(const windloads_Load& l) {
+    tools::RecordedLoad r;
+    r.step = l.step;
+    r.iteration = l.iteration;
+    r.time = l.time;
+    r.loads = {l.drag, l.lift, l.moment, l.drag_quasi_static, l.lift_quasi_static, l.moment_quasi_static,
+               l.drag_self_excited, l.lift_self_excited, l.moment_self_excited, l.drag_buffeting, l.lift_buffeting,
+               l.moment_buffeting};
+    r.influence_length = l.influence_length;
+    r.effective_angle = l.effective_angle;
+    r.status = l.status;
+    r.compute_time = l.compute_time;
+    return r;
+}
 
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
-    const nodes::Args args(argc, argv, kUsage, {"--span", "--out", "--sections", "--domain", "--dds-config"}, {});
+    const nodes::Args args(argc, argv, kUsage, {"--span", "--out", "--sections", "--domain", "--dds-config"}, {"--resume"});
     const auto span = nodes::load_span(args);
     const fs::path out = args.required("--out");
     fs::create_directories(out);
@@ -72,39 +127,58 @@ int run(int argc, char** argv) {
     }
     for (auto& [id, r] : records) {
         const auto path = out / ("section_" + std::to_string(id) + ".csv");
-        r.file.open(path);
+        if (args.has("--resume") && fs::exists(path)) {
+            std::size_t cut = 0;
+            const auto rows = tools::reopen_load_csv(path.string(), &cut);
+            for (const auto& row : rows) r.account(row);
+            if (!rows.empty()) r.resume_after = rows.back();
+            std::fprintf(stderr, "windloads-record: %s: resuming after %zu rows (step %lld)%s\n", path.c_str(), rows.size(),
+                         rows.empty() ? -1LL : rows.back().step, cut ? ", a half-written row cut" : "");
+            r.file.open(path, std::ios::app);
+        } else {
+            r.file.open(path);
+            r.file << tools::kLoadCsvHeader;
+        }
         if (!r.file) throw std::runtime_error("cannot write " + path.string());
-        r.file << kHeader;
-        r.file.precision(17);
     }
 
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Reader<windloads_Load> load_reader(node.participant, node.load());
+    const dds::Reader<windloads_Load> load_reader(node.participant, node.load(), dds::recorder_load_reader_qos());
     const dds::ReadCondition load_ready(load_reader);
     node.waitset.attach(load_ready, 2);
     const auto& waitset = node.waitset;
     const auto& hb_writer = node.heartbeat_writer;
     const auto& hb_reader = node.heartbeat_reader;
 
+    // The heartbeat's last_step is the step recorded - and handed to the kernel - for every
+    // section: what a lock-step source paces itself by.
     auto hb = nodes::heartbeat(windloads_NODE_RECORDER, -1, windloads_NODE_STARTING);
+    auto recorded_through = [&] {
+        long long through = std::numeric_limits<long long>::max();
+        for (const auto& [id, r] : records) through = std::min(through, r.next_step - 1);
+        return through;
+    };
+    auto send_heartbeat = [&] {
+        for (auto& [id, r] : records) r.file.flush();
+        hb.last_step = recorded_through();
+        hb_writer.write(hb);
+    };
     nodes::MotionSourceWatch source;
     double next_heartbeat = 0.0;
     std::vector<windloads_Load> loads;
 
-    auto complete = [&] {
-        for (const auto& [id, r] : records) {
-            if (r.next_step <= source.last_step()) return false;
-        }
-        return true;
-    };
+    auto complete = [&] { return recorded_through() >= source.last_step(); };
     while (!signal.requested()) {
         const double now = nodes::now_seconds();
         if (hb.state == windloads_NODE_STARTING && load_reader.matched_writers() >= records.size()) {
             hb.state = windloads_NODE_RUNNING;  // every recorded section's writer has matched: nothing will be lost
             next_heartbeat = 0.0;
         }
-        if (now >= next_heartbeat) {
-            hb_writer.write(hb);
+        // Once a second, and as soon as a quarter of the source's window is recorded or the loads
+        // pause (a source waiting for the recorder hears of it at once).
+        const long long advanced = recorded_through() - hb.last_step;
+        if (now >= next_heartbeat || advanced >= dds::kRecorderWindowSteps / 4 || (advanced > 0 && loads.empty())) {
+            send_heartbeat();
             next_heartbeat = now + 1.0;
         }
         waitset.wait(DDS_MSECS(250));
@@ -115,35 +189,16 @@ int run(int argc, char** argv) {
             const auto it = records.find(l.section_id);
             if (it == records.end() || l.iteration > 0) continue;  // a trial is not the step's load
             auto& r = it->second;
-            if (l.iteration == windloads_MOTION_ROLLBACK) {
-                // The section went back to step l.step: the steps after it will be committed again.
-                if (!(l.status & windloads_LOAD_REJECTED)) r.next_step = std::min<long long>(r.next_step, l.step + 1);
-                continue;
-            }
-            r.file << l.step << ',' << l.iteration << ',' << l.time << ',' << l.drag << ',' << l.lift << ',' << l.moment << ','
-                   << l.drag_quasi_static << ',' << l.lift_quasi_static << ',' << l.moment_quasi_static << ','
-                   << l.drag_self_excited << ',' << l.lift_self_excited << ',' << l.moment_self_excited << ','
-                   << l.drag_buffeting << ',' << l.lift_buffeting << ',' << l.moment_buffeting << ','
-                   << l.influence_length << ',' << l.effective_angle << ',' << l.status << ',' << l.compute_time << '\n';
-            ++r.rows;
-            if (l.status & windloads_LOAD_INVALID_MASK) {
-                ++r.invalid;
-                continue;
-            }
-            ++r.valid;
-            if (l.step < r.next_step) {
-                ++r.duplicate;
-            } else {
-                r.missing += l.step - r.next_step;
-                r.next_step = l.step + 1;
-            }
-            hb.last_step = std::max<long long>(hb.last_step, l.step);
+            const auto row = recorded(l);
+            if (r.already_recorded(row)) continue;
+            tools::write_load_row(r.file, row);
+            r.account(row);
         }
         source.take(hb_reader);
         if (source.done(complete())) break;
     }
     hb.state = windloads_NODE_FINISHED;
-    hb_writer.write(hb);
+    send_heartbeat();
 
     bool ok = source.finished();
     std::printf("windloads-record: %s\n", out.c_str());

@@ -1,6 +1,8 @@
 // windloads-section: the wind loads of one deck section, served over DDS (see --help).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 
 #include "aero/state_codec.hpp"
@@ -19,7 +21,9 @@ One deck section of a span: subscribes to the Motion topic (and to the Gust topi
 gust source is 'dds'), computes the section's wind loads with the indicial model for each motion
 step, and publishes them on the Load topic. Every motion step is committed: the state advances
 once per step. A gust sample is paired with a motion by interpolating the buffered, time-stamped
-gust samples at the motion's time; with no gust source the gust is zero.
+gust samples at the motion's time; with no gust source the gust is zero. A motion whose gust has
+not arrived waits for it (the generator may be restarting); with the span's gust.timeout_s set,
+it waits that long and then uses zero gust, flagged 'gust unavailable' (512).
 
 Coupling (Motion.iteration): 0 an explicit step (computed and committed); >= 1 a trial, the
 load from the committed state, which stays; -1 commit the step with its last trial's input (the
@@ -91,7 +95,7 @@ int run(int argc, char** argv) {
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion(),
                                                       dds::section_reader_qos<windloads_Motion>(section->id));
-    const dds::Writer<windloads_Load> load_writer(node.participant, node.load());
+    const dds::Writer<windloads_Load> load_writer(node.participant, node.load(), dds::load_writer_qos());
     const dds::ReadCondition motion_ready(motion_reader);
     node.waitset.attach(motion_ready, 2);
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
@@ -125,27 +129,36 @@ int run(int argc, char** argv) {
     auto& hb = service.counters();
     hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
 
-    auto handle = [&](const windloads_Motion& m) {
-        std::uint32_t extra = 0;
-        double u = 0.0, w = 0.0;
-        // Only a sample that computes a load needs the gust (a commit reuses its trial's).
-        if (gust_reader && m.iteration >= 0 && std::isfinite(m.time)) {
-            const double t = m.time;
-            nodes::wait_until(waitset, signal, span.gust_timeout, [&] {
-                drain_gusts();
-                return gusts.covers(t);
-            });
-            if (gusts.covers(t)) {
-                const auto g = gusts.at(t);
-                u = g.u;
-                w = g.w;
-            } else {
-                extra |= windloads_LOAD_GUST_UNAVAILABLE;
+    // Motions in arrival order.  One that needs a gust waits for the sample covering its time
+    // (the generator may be late, or restarting): the load is never computed with a made-up gust
+    // unless the span's gust.timeout_s says so, and then it is flagged.  New motions are taken
+    // only when none waits; meanwhile the Motion reader keeps the newest 256 (older ones become a
+    // flagged step gap).
+    std::deque<windloads_Motion> pending;
+    double front_since = 0.0;  // when the first pending motion began to wait
+    auto needs_gust = [&](const windloads_Motion& m) { return gust_reader && m.iteration >= 0 && std::isfinite(m.time); };
+    auto handle_pending = [&] {
+        while (!pending.empty()) {
+            const windloads_Motion& m = pending.front();
+            std::uint32_t extra = 0;
+            double u = 0.0, w = 0.0;
+            if (needs_gust(m)) {  // a commit reuses its trial's gust, a rollback needs none
+                if (gusts.covers(m.time)) {
+                    const auto g = gusts.at(m.time);
+                    u = g.u;
+                    w = g.w;
+                } else if (span.gust_timeout && nodes::now_seconds() - front_since >= *span.gust_timeout) {
+                    extra |= windloads_LOAD_GUST_UNAVAILABLE;
+                } else {
+                    return;
+                }
             }
-        }
-        if (const auto load = service.handle(m, u, w, extra)) {
-            save(false);  // the committed state is on disk before its load goes out
-            load_writer.write(*load);
+            if (const auto load = service.handle(m, u, w, extra)) {
+                save(false);  // the committed state is on disk before its load goes out
+                load_writer.write(*load);
+            }
+            pending.pop_front();
+            front_since = nodes::now_seconds();
         }
     };
 
@@ -156,14 +169,20 @@ int run(int argc, char** argv) {
             hb_writer.write(hb);
             next_heartbeat = now + 1.0;
         }
-        waitset.wait(DDS_MSECS(250));
+        double wait_s = 0.25;
+        if (!pending.empty() && span.gust_timeout) wait_s = std::clamp(front_since + *span.gust_timeout - now, 0.001, wait_s);
+        waitset.wait(static_cast<dds_duration_t>(wait_s * 1e9));
         drain_gusts();
-        motions.clear();
-        motion_reader.take(motions);
-        for (const auto& m : motions) {
-            if (m.section_id == section->id) handle(m);
-            else if (!span.section(m.section_id)) ++hb.unknown_section;
+        if (pending.empty()) {
+            motions.clear();
+            motion_reader.take(motions);
+            for (const auto& m : motions) {
+                if (m.section_id == section->id) pending.push_back(m);
+                else if (!span.section(m.section_id)) ++hb.unknown_section;
+            }
+            front_since = nodes::now_seconds();
         }
+        handle_pending();
         source.take(hb_reader);
         if (source.done(service.last_committed_step() >= source.last_step())) break;
     }

@@ -8,44 +8,6 @@
 
 namespace windloads::tools {
 
-bool RecordedLoad::valid() const { return (status & aero::status::invalid_mask) == 0; }
-
-std::vector<RecordedLoad> read_load_csv(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error(path + ": cannot open");
-    std::vector<RecordedLoad> rows;
-    std::string line;
-    bool header = false;
-    int number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (line.empty() || line[0] == '#') continue;
-        if (!header) {
-            header = true;
-            continue;
-        }
-        std::stringstream ss(line);
-        std::vector<std::string> cells;
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-        if (cells.size() != 19) throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 19 columns");
-        try {
-            RecordedLoad r;
-            r.step = std::stoll(cells[0]);
-            r.iteration = std::stoi(cells[1]);
-            r.time = std::stod(cells[2]);
-            for (std::size_t i = 0; i < 12; ++i) r.loads[i] = std::stod(cells[3 + i]);
-            r.influence_length = std::stod(cells[15]);
-            r.effective_angle = std::stod(cells[16]);
-            r.status = static_cast<unsigned>(std::stoul(cells[17]));
-            r.compute_time = std::stod(cells[18]);
-            rows.push_back(r);
-        } catch (const std::exception&) {
-            throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number in the row");
-        }
-    }
-    return rows;
-}
-
 std::vector<RecordedLoad> valid_loads(const std::vector<RecordedLoad>& rows) {
     std::vector<RecordedLoad> valid;
     std::copy_if(rows.begin(), rows.end(), std::back_inserter(valid), [](const RecordedLoad& r) { return r.valid(); });

@@ -8,26 +8,9 @@
 #include <vector>
 
 #include "config/span.hpp"
+#include "tools/load_csv.hpp"
 
 namespace windloads::tools {
-
-struct RecordedLoad {
-    long long step = 0;
-    int iteration = 0;
-    double time = 0.0;
-    // drag, lift, moment totals, then quasi-static, self-excited and buffeting (drag, lift, moment each)
-    std::array<double, 12> loads{};
-    double influence_length = 0.0, effective_angle = 0.0;
-    unsigned status = 0;
-    double compute_time = 0.0;
-    bool valid() const;
-    double lift_self_excited() const { return loads[7]; }
-    double moment_self_excited() const { return loads[8]; }
-};
-
-// Reads DIR/section_<id>.csv as windloads-record writes it; throws std::runtime_error naming the
-// file and line of a malformed row.
-std::vector<RecordedLoad> read_load_csv(const std::string& path);
 
 // The valid rows only, in file order.
 std::vector<RecordedLoad> valid_loads(const std::vector<RecordedLoad>& rows);

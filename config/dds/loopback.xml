@@ -27,7 +27,7 @@
       <SocketReceiveBufferSize min="default" max="4MB"/>
       <!-- A section's Load writer must not block while a dead recorder is still counted as a
            reader (until its lease ends): room for the motion source's recorder window
-           (4096 loads of ~200 B, see windloads-record - -help) in unacknowledged loads. -->
+           (1024 steps of loads of ~200 B, see windloads-record - -help) in unacknowledged loads. -->
       <Watermarks><WhcHigh>4MB</WhcHigh></Watermarks>
     </Internal>
   </Domain>

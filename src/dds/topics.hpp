@@ -26,7 +26,7 @@ Qos gust_qos();
 Qos load_qos();
 Qos load_writer_qos();
 Qos recorder_load_reader_qos();
-constexpr int kLoadHistoryDepth = 8192;
+constexpr int kLoadHistoryDepth = 2048;
 // A lock-step source runs at most this many steps ahead of the recorder's last written step, so a
 // restarted recorder finds every load it lacks in the writers' history (half of it: a margin for
 // trials and for the recorder's heartbeat period).

@@ -16,7 +16,7 @@ using namespace windloads;
 
 namespace {
 
-static_assert(dds::kRecorderWindowSteps == 4096, "--help gives the window");
+static_assert(dds::kRecorderWindowSteps == 1024, "--help gives the window");
 
 const char* kUsage = R"(Usage: windloads-motion --span FILE [options]
 
@@ -44,7 +44,7 @@ Options:
   --pacing MODE          lock_step or fixed_rate (default: the span's)
   --rate HZ              fixed_rate step rate (default: the span's motion.rate_hz)
   --wait-recorder        a recorded run: wait for the recorder before starting; lock-step, stay
-                         within 4096 steps of the step it has recorded (a restarted recorder finds
+                         within 1024 steps of the step it has recorded (a restarted recorder finds
                          every load it lacks); at the end, wait until it has every step
   --wait-for-restart     lock-step: when a section, the gust generator or the recorder loses its
                          heartbeat, keep waiting (up to the timeout) for it to come back (restarted

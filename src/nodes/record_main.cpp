@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-static_assert(dds::kLoadHistoryDepth == 8192 && dds::kRecorderWindowSteps == 4096, "--help gives these numbers");
+static_assert(dds::kLoadHistoryDepth == 2048 && dds::kRecorderWindowSteps == 1024, "--help gives these numbers");
 
 const char* kUsage = R"(Usage: windloads-record --span FILE --out DIR [options]
 
@@ -31,9 +31,9 @@ has finished and every step it sent is recorded (or 5 s after it finished), or o
 
 Restart: a recorder that died (killed, crashed) is started again with --resume. It keeps the rows
 its files hold (a half-written last row is cut), takes again the loads the section nodes keep
-for a late recorder (their last 8192 per section) and appends exactly the ones after its last
+for a late recorder (their last 2048 per section) and appends exactly the ones after its last
 row: no row lost or written twice. Its heartbeat tells the motion source the step recorded for
-every section; a lock-step source started with --wait-recorder stays within 4096 steps of it, so
+every section; a lock-step source started with --wait-recorder stays within 1024 steps of it, so
 it waits for a restarted recorder instead of running past what the sections keep.
 
 Options:

@@ -24,7 +24,7 @@ bool source_waits_for(Process& motion, const std::string& who) {
 
 TEST(Restarts, KilledRecorderResumesWithoutLosingOrDuplicatingARow) {
     // Long enough that the source, left alone, would run far past the sections' load history.
-    const long steps = 4 * 8192;
+    const long steps = 12000;
     SpanFixture f("recorder_restart", 39, steps, 2, 60.0);
     auto span = start_span(f, 2, {"--wait-for-restart"});
     const auto csv = f.dir / "rec" / "section_1.csv";
@@ -44,7 +44,7 @@ TEST(Restarts, KilledRecorderResumesWithoutLosingOrDuplicatingARow) {
 }
 
 TEST(Restarts, LostRecorderStopsTheRunNamingItAndTheRecordStaysIntact) {
-    SpanFixture f("recorder_lost", 40, 4 * 8192, 2, 60.0);  // a long timeout: the heartbeat must be what tells
+    SpanFixture f("recorder_lost", 40, 12000, 2, 60.0);  // a long timeout: the heartbeat must be what tells
     auto span = start_span(f, 2);
     const auto csv = f.dir / "rec" / "section_2.csv";
     ASSERT_TRUE(eventually([&] { return fs::exists(csv) && line_count(csv) > 2000; }, 120)) << span.motion->log();

@@ -132,6 +132,14 @@ int run(int argc, char** argv) {
     // every section.
     std::map<int, double> last_beat;
     double recorder_beat = 0.0, gust_beat = 0.0;
+    // Sections heard again after a silence: the last step they have committed (from their
+    // heartbeat) and whether that heartbeat is new.  The current step went out while they were
+    // gone, so it is sent to them again, from the step after their last committed one.
+    struct Restarted {
+        long long last_committed;
+        bool heard;
+    };
+    std::map<int, Restarted> restarted;
     long long recorded_through = -1;
     constexpr double kHeartbeatLease = 3.0;
     auto read_beats = [&] {
@@ -139,7 +147,14 @@ int run(int argc, char** argv) {
         hb_reader.take(beats);
         const double now = nodes::now_seconds();
         for (const auto& b : beats) {
-            if (b.node_kind == windloads_NODE_SECTION) last_beat[b.section_id] = now;
+            if (b.node_kind == windloads_NODE_SECTION) {
+                // Back after a silence longer than the lease: restarted (or continued after a stop).
+                const auto it = last_beat.find(b.section_id);
+                if ((it != last_beat.end() && now - it->second > kHeartbeatLease) || restarted.count(b.section_id)) {
+                    restarted[b.section_id] = {b.last_step, true};
+                }
+                last_beat[b.section_id] = now;
+            }
             if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING) alive.insert(b.section_id);
             if (b.node_kind == windloads_NODE_RECORDER) recorder_beat = now, recorded_through = b.last_step;
             if (b.node_kind == windloads_NODE_RECORDER && b.state == windloads_NODE_RUNNING) recorder_alive = true;
@@ -184,11 +199,14 @@ int run(int argc, char** argv) {
     const double period = 1.0 / rate;
     long n = 0;
 
-    auto publish_step = [&](long step) {
+    auto motion_sample = [&](const config::SectionConfig& s, long long step) {
         const double t = static_cast<double>(step) * span.time_step;
+        const auto m = config::section_motion(span, s, t);
+        return windloads_Motion{s.id, step, 0, t, m.h, m.hdot, m.alpha, m.alphadot};
+    };
+    auto publish_step = [&](long step) {
         for (const auto& s : span.sections) {
-            const auto m = config::section_motion(span, s, t);
-            windloads_Motion sample{s.id, step, 0, t, m.h, m.hdot, m.alpha, m.alphadot};
+            const auto sample = motion_sample(s, step);
             if (step == inject_at) {
                 windloads_Motion bad = sample;
                 bad.alpha = std::numeric_limits<double>::quiet_NaN();
@@ -214,22 +232,36 @@ int run(int argc, char** argv) {
         return answered.size() >= n_sections;
     };
 
+    // A restarted section gets the steps after its last committed one up to the current one again,
+    // at each of its heartbeats until it answers (its Motion reader may match later than its
+    // heartbeat reaches us).  A section restarted from a checkpoint of every step needs only the
+    // current step; it answers it from the checkpoint when it had committed it already.
+    auto resend_to_restarted = [&](long step) {
+        for (auto& [id, r] : restarted) {
+            const auto* s = span.section(id);
+            if (!s || !r.heard || answered.count(id)) continue;
+            r.heard = false;
+            for (long long k = std::max(0LL, std::min<long long>(r.last_committed + 1, step)); k <= step; ++k) {
+                motion_writer.write(motion_sample(*s, k));
+            }
+        }
+    };
     // Waits until ready(); returns "" then, else why not: the peers that lost their heartbeat
     // (named at once, or with --wait-for-restart only if still lost at the timeout), or the timeout.
     const bool wait_for_restart = args.has("--wait-for-restart");
+    std::string announced;  // the lost peers last said: an outage over many steps is said once
     auto await = [&](const std::function<bool()>& ready, const std::function<std::string()>& lost_peers) {
         std::string lost;
-        bool announced = false;
         const bool done = nodes::wait_until(waitset, signal, span.motion.timeout, [&] {
             beat_if_due();
             if (ready()) return true;
             lost = lost_peers();
             if (wait_for_restart) {
-                if (!lost.empty() && !announced) {  // an event, said even with --quiet
+                if (!lost.empty() && lost != announced) {  // an event, said even with --quiet
                     std::fprintf(stderr, "windloads-motion: step %lld: %s lost (no heartbeat for 3 s); waiting up to %.0f s for a restart\n",
                                  static_cast<long long>(hb.last_step), lost.c_str(), span.motion.timeout);
-                    announced = true;
                 }
+                announced = lost;
                 lost.clear();
                 return false;
             }
@@ -322,7 +354,7 @@ int run(int argc, char** argv) {
             publish_step(n);
             // Every section's load; a section that owes one, and the gust generator it may be
             // waiting on, must keep their heartbeat.
-            const auto why = await([&] { return collect(n); }, [&] {
+            const auto why = await([&] { return collect(n) || (resend_to_restarted(n), false); }, [&] {
                 const double now = nodes::now_seconds();
                 std::string lost;
                 for (const auto& sec : span.sections) {
@@ -335,6 +367,7 @@ int run(int argc, char** argv) {
             });
             if (signal.requested()) break;
             if (!why.empty()) return stop_failed(n, why + "; no load from section(s) " + missing_sections(answered));
+            restarted.clear();  // every section has answered
             round_trips.push_back(nodes::now_seconds() - sent);
         }
         beat_if_due();
@@ -365,7 +398,12 @@ int run(int argc, char** argv) {
     // restarted recorder would need.
     if (wait_recorder && !signal.requested()) {
         const auto why = await(recorder_has(n - 1), recorder_lost);
-        if (!why.empty() && !signal.requested()) return stop_failed(n, "waiting for the recorder: " + why + "; recorded up to step " + std::to_string(recorded_through));
+        if (!why.empty() && !signal.requested()) {
+            const std::string what = "waiting for the recorder: " + why + "; recorded up to step " + std::to_string(recorded_through);
+            // Real time: loads that never came are the recorder's 'missing', not a failure of the run.
+            if (pacing == config::Pacing::lock_step) return stop_failed(n, what);
+            std::fprintf(stderr, "windloads-motion: %s\n", what.c_str());
+        }
     }
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = n - 1;

@@ -28,6 +28,8 @@ not); after a rollback the steps committed again are recorded again, not counted
 Loads flagged invalid (non-finite input) are written too, with their status, but do not count
 as the step's load; a rollback is written as a row with iteration -2. Ends when the motion source
 has finished and every step it sent is recorded (or 5 s after it finished), or on SIGINT/SIGTERM.
+A load equal bit for bit to the section's last row is that load sent again (after a section's
+restart) and is not written twice.
 
 Restart: a recorder that died (killed, crashed) is started again with --resume. It keeps the rows
 its files hold (a half-written last row is cut), takes again the loads the section nodes keep
@@ -54,12 +56,15 @@ struct SectionRecord {
     std::ofstream file;
     long long next_step = 0;  // the step expected next
     long long rows = 0, valid = 0, invalid = 0, missing = 0, duplicate = 0;
-    // Resuming: the file's last row.  The loads the writers hand again, up to and including this
-    // one, are in the file already.
-    std::optional<tools::RecordedLoad> resume_after;
+    // The last row written (or, resuming, the file's last row).  A load equal to it bit for bit
+    // is the same load sent again (a section answering a resend after a restart), not a row.
+    std::optional<tools::RecordedLoad> last_row;
+    // Resuming: the loads the writers hand again, up to and including last_row, are in the file.
+    bool catching_up = false;
 
     void account(const tools::RecordedLoad& row) {
         ++rows;
+        last_row = row;
         if (row.iteration == tools::kRollbackIteration) {
             // The section went back to row.step: the steps after it will be committed again.
             if (row.status & windloads_LOAD_INVALID_MASK) ++invalid;
@@ -79,15 +84,14 @@ struct SectionRecord {
         }
     }
 
-    // A load handed again after a restart that the file already holds.
+    // A load the file holds already: sent again, or handed again after a restart.
     bool already_recorded(const tools::RecordedLoad& row) {
-        if (!resume_after) return false;
-        if (tools::same_row(row, *resume_after)) {
-            resume_after.reset();  // the file's last row: everything after it is new
+        if (last_row && tools::same_row(row, *last_row)) {
+            catching_up = false;  // after the file's last row everything is new
             return true;
         }
-        if (row.step <= resume_after->step) return true;
-        resume_after.reset();  // the file's last row is older than what the writers keep: a gap
+        if (catching_up && row.step <= last_row->step) return true;
+        catching_up = false;  // (the file's last row is older than what the writers keep: a gap)
         return false;
     }
 };
@@ -131,7 +135,7 @@ int run(int argc, char** argv) {
             std::size_t cut = 0;
             const auto rows = tools::reopen_load_csv(path.string(), &cut);
             for (const auto& row : rows) r.account(row);
-            if (!rows.empty()) r.resume_after = rows.back();
+            r.catching_up = !rows.empty();
             std::fprintf(stderr, "windloads-record: %s: resuming after %zu rows (step %lld)%s\n", path.c_str(), rows.size(),
                          rows.empty() ? -1LL : rows.back().step, cut ? ", a half-written row cut" : "");
             r.file.open(path, std::ios::app);

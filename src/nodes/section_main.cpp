@@ -35,7 +35,8 @@ Checkpoints: with --checkpoint FILE the committed state is written (atomically) 
 SIGTERM; --resume restarts from FILE when it exists.
 
 Faults: a sample with a non-finite value gets a Load flagged invalid and does not advance the
-state; a duplicate or out-of-order step is rejected and counted; a step gap is flagged on the
+state; a duplicate or out-of-order step is rejected and counted (the last step sent again is
+answered again with the same load: a source resends to a restarted node); a step gap is flagged on the
 next load; a sample for a section not in the span is ignored and counted. All counters are in the
 Heartbeat topic. Exits when the motion source reports it has finished, or on SIGINT/SIGTERM.
 

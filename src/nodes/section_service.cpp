@@ -29,6 +29,12 @@ windloads_Load SectionService::reply(const windloads_Motion& m, const aero::Sect
     return load_sample(m, loads, influence_length_, extra, compute);
 }
 
+windloads_Load SectionService::sent_again() {
+    ++counters_.rejected_duplicate;
+    ++counters_.samples_published;
+    return *last_commit_;
+}
+
 windloads_Load SectionService::rejected(const windloads_Motion& m) {
     aero::SectionLoads nan;
     const double q = std::numeric_limits<double>::quiet_NaN();
@@ -64,10 +70,7 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
     }
     if (m.iteration == windloads_MOTION_COMMIT) {
         if (!trial_ || trial_->step != m.step) {
-            if (m.step == last_step_ && last_commit_ && last_commit_->step == m.step) {  // sent again: done already
-                ++counters_.rejected_duplicate;
-                return last_commit_;
-            }
+            if (m.step == last_step_ && last_commit_ && last_commit_->step == m.step) return sent_again();  // done already
             return rejected(m);
         }
         const double start = now_seconds();
@@ -83,6 +86,12 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
 
     // An explicit step or a trial: for the step after the last committed one.
     if (m.step <= last_step_) {
+        // The last explicit step sent again (a source that lost its answer to a restart): the
+        // same answer, bit for bit.  Anything older or a trial gets none.
+        if (m.iteration == windloads_MOTION_EXPLICIT && m.step == last_step_ && last_commit_ && last_commit_->step == m.step &&
+            last_commit_->iteration == windloads_MOTION_EXPLICIT) {
+            return sent_again();
+        }
         ++(m.step == last_step_ ? counters_.rejected_duplicate : counters_.rejected_out_of_order);
         return std::nullopt;
     }
@@ -100,6 +109,8 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
     } else if (m.iteration == windloads_MOTION_EXPLICIT) {
         last_step_ = m.step;
         remember_commit();
+        last_commit_ = reply(m, loads, extra, compute);
+        return last_commit_;
     } else {
         trial_ = Trial{m.step, input};
     }

@@ -1,7 +1,9 @@
 // What a section node does with one Motion sample, apart from DDS: explicit steps, trials,
 // commits and rollbacks on the section model, with the counters of the heartbeat.
 //
-//   MOTION_EXPLICIT (0)   compute the step's load from the committed state and commit it
+//   MOTION_EXPLICIT (0)   compute the step's load from the committed state and commit it; the
+//                         last step again gets the same answer (a source resends to a restarted
+//                         node), an older one none
 //   trial (>= 1)          the load from the committed state; the state stays; the input is kept
 //   MOTION_COMMIT (-1)    commit the step with its last trial's input: the committed load is the
 //                         last trial's, bit for bit; the same commit again gets the same answer
@@ -26,7 +28,7 @@ class SectionService {
 public:
     SectionService(const aero::SectionModel& model, double influence_length);
 
-    // The load to publish for the sample, or nothing (a rejected duplicate or out-of-order step).
+    // The load to publish for the sample, or nothing (a rejected duplicate trial or an out-of-order step).
     // u, w: the gust at the sample's time; extra: status bits the caller adds (gust unavailable).
     std::optional<windloads_Load> handle(const windloads_Motion& m, double u, double w, std::uint32_t extra);
 
@@ -42,6 +44,7 @@ private:
     windloads_Load reply(const windloads_Motion& m, const aero::SectionLoads& loads, std::uint32_t extra, double compute);
     windloads_Load rejected(const windloads_Motion& m);
     void remember_commit();
+    windloads_Load sent_again();  // the last commit's answer once more (counted as a duplicate)
 
     const aero::SectionModel& model_;
     double influence_length_;
@@ -53,7 +56,7 @@ private:
         aero::SectionInput input;
     };
     std::optional<Trial> trial_;
-    std::optional<windloads_Load> last_commit_;  // re-sent when a commit comes again (kept in checkpoints)
+    std::optional<windloads_Load> last_commit_;  // re-sent when a commit or explicit step comes again (kept in checkpoints)
     // The last committed states, for rollbacks: a ring allocated once (no allocation per step).
     std::vector<std::pair<long long, aero::SectionState>> committed_;
     std::size_t committed_next_ = 0, committed_count_ = 0;

@@ -90,11 +90,19 @@ struct Span {
     std::unique_ptr<Process> motion;
 };
 
-inline Span start_span(const SpanFixture& f, int n_sections, std::vector<std::string> motion_args = {}) {
+// The arguments of section i's node: --section i, and a checkpoint of every step with
+// `checkpoints` (add "--resume" to restart it from there).
+inline std::vector<std::string> section_args(const SpanFixture& f, int i, bool checkpoints = false) {
+    std::vector<std::string> a{"--section", std::to_string(i)};
+    if (checkpoints) a.insert(a.end(), {"--checkpoint", (f.dir / ("section_" + std::to_string(i) + ".ckpt")).string()});
+    return a;
+}
+
+inline Span start_span(const SpanFixture& f, int n_sections, std::vector<std::string> motion_args = {}, bool checkpoints = false) {
     Span s;
     s.recorder = std::make_unique<Process>(f.node("windloads-record", {"--out", (f.dir / "rec").string()}), f.log("record"));
     for (int i = 1; i <= n_sections; ++i) {
-        s.sections.push_back(std::make_unique<Process>(f.node("windloads-section", {"--section", std::to_string(i)}),
+        s.sections.push_back(std::make_unique<Process>(f.node("windloads-section", section_args(f, i, checkpoints)),
                                                        f.log("section_" + std::to_string(i))));
     }
     motion_args.push_back("--wait-recorder");
@@ -102,7 +110,6 @@ inline Span start_span(const SpanFixture& f, int n_sections, std::vector<std::st
     s.motion = std::make_unique<Process>(f.node("windloads-motion", motion_args), f.log("motion"));
     return s;
 }
-
 
 // A gust source for the fixture's span: a von Karman wind config next to it, streamed over DDS.
 inline void add_dds_gust(const SpanFixture& f) {

@@ -1,5 +1,5 @@
-// Nodes of a running span killed (SIGKILL: no clean-up of any kind) and started again: the
-// recorder with --resume, the gust generator with --resume.  The lock-step motion source waits
+// Nodes of a running span killed (SIGKILL: no clean-up of any kind) and started again: a
+// section from its checkpoint, the recorder and the gust generator with --resume.  The lock-step motion source waits
 // for them (--wait-for-restart); the record must then hold every step exactly once, equal to
 // the in-process model, as if nothing had happened.
 #include <gtest/gtest.h>
@@ -21,6 +21,26 @@ bool source_waits_for(Process& motion, const std::string& who) {
 }
 
 }  // namespace
+
+TEST(Restarts, KilledSectionResumesFromItsCheckpointAndTheRunCompletesExactly) {
+    const long steps = 3000;
+    SpanFixture f("section_restart", 42, steps, 3, 60.0);
+    auto span = start_span(f, 3, {"--wait-for-restart"}, true);
+    const auto csv = f.dir / "rec" / "section_2.csv";
+    ASSERT_TRUE(eventually([&] { return fs::exists(csv) && line_count(csv) > 500; }, 120)) << span.motion->log();
+    span.sections[1]->signal(SIGKILL);
+    ASSERT_TRUE(span.sections[1]->wait(30).has_value());
+    ASSERT_TRUE(source_waits_for(*span.motion, "section(s) 2")) << span.motion->log();
+    auto args = section_args(f, 2, true);
+    args.push_back("--resume");
+    span.sections[1] = std::make_unique<Process>(f.node("windloads-section", args), f.log("section_2b"));
+    ASSERT_TRUE(Process::exited_with(span.motion->wait(300), 0)) << span.motion->log();
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    EXPECT_NE(span.recorder->log().find("record complete"), std::string::npos) << span.recorder->log();
+    for (auto& s : span.sections) EXPECT_TRUE(Process::exited_with(s->wait(60), 0)) << s->log();
+    // The restarted section's loads continue its history exactly: every step once, the model's.
+    expect_matches_offline_model(f, steps);
+}
 
 TEST(Restarts, KilledRecorderResumesWithoutLosingOrDuplicatingARow) {
     // Long enough that the source, left alone, would run far past the sections' load history.

@@ -2,6 +2,7 @@
 // and foreign samples, checked on the loads and on the heartbeat counters.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -69,20 +70,22 @@ TEST(SectionFaults, DuplicateOutOfOrderGapAndUnknownSectionAreHandledAndCounted)
     send(1, 1);
     send(1, 2);
     ASSERT_TRUE(wait_loads(3));
-    send(1, 2);   // duplicate
+    send(1, 2);   // the last step again: answered again, the same load
+    ASSERT_TRUE(wait_loads(4)) << section.log();
+    EXPECT_EQ(std::memcmp(&received[3], &received[2], sizeof(windloads_Load)), 0) << "not the same answer";
     send(1, 1);   // out of order
     send(99, 0);  // a section the span does not have
     send(2, 0);   // another section's sample: not ours, not unknown
     send(1, 5);   // steps 3 and 4 never come
-    ASSERT_TRUE(wait_loads(4)) << section.log();
-    // No load for the rejected ones: a short wait for a fifth load finds none.
+    ASSERT_TRUE(wait_loads(5)) << section.log();
+    // No load for the rejected ones: a short wait for a sixth load finds none.
     EXPECT_FALSE(test_support::eventually([&] {
         loads.take(received);
-        return received.size() > 4;
+        return received.size() > 5;
     }, 1.0));
-    ASSERT_EQ(received.size(), 4u);
-    EXPECT_EQ(received[3].step, 5);
-    EXPECT_TRUE(received[3].status & windloads_LOAD_STEP_GAP);
+    ASSERT_EQ(received.size(), 5u);
+    EXPECT_EQ(received[4].step, 5);
+    EXPECT_TRUE(received[4].status & windloads_LOAD_STEP_GAP);
     for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(received[static_cast<std::size_t>(i)].step, i);
         EXPECT_EQ(received[static_cast<std::size_t>(i)].status & windloads_LOAD_STEP_GAP, 0u);
@@ -92,7 +95,7 @@ TEST(SectionFaults, DuplicateOutOfOrderGapAndUnknownSectionAreHandledAndCounted)
     EXPECT_EQ(last.rejected_out_of_order, 1);
     EXPECT_EQ(last.step_gaps, 1);
     EXPECT_EQ(last.unknown_section, 1);
-    EXPECT_EQ(last.samples_published, 4);
+    EXPECT_EQ(last.samples_published, 5);
 
     // The motion source says it has finished: the section node ends by itself.
     auto done = windloads_Heartbeat{};

@@ -70,7 +70,7 @@ add_library(windloads_tools src/tools/forced_oscillation.cpp src/tools/load_csv.
 target_link_libraries(windloads_tools PUBLIC windloads_aero windloads_config Eigen3::Eigen)
 
 add_executable(windloads-validate src/tools/validate_main.cpp src/tools/published_results.cpp)
-target_link_libraries(windloads-validate PRIVATE windloads_tools windloads_config)
+target_link_libraries(windloads-validate PRIVATE windloads_tools windloads_cli)
 target_compile_definitions(windloads-validate PRIVATE
   WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   WINDLOADS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/tools/plot_validation.py")

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "config/yaml_reader.hpp"
 
@@ -19,10 +20,10 @@ Args::Args(int argc, char** argv, const char* usage, const std::vector<std::stri
             std::exit(kExitOk);
         }
         if (std::find(flags.begin(), flags.end(), arg) != flags.end()) {
-            values_[arg] = "1";
+            values_[arg].push_back("1");
         } else if (std::find(value_options.begin(), value_options.end(), arg) != value_options.end()) {
             if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-            values_[arg] = argv[++i];
+            values_[arg].push_back(argv[++i]);
         } else {
             throw UsageError("unknown option '" + arg + "' (see --help)");
         }
@@ -31,7 +32,12 @@ Args::Args(int argc, char** argv, const char* usage, const std::vector<std::stri
 
 std::string Args::value(const std::string& option, const std::string& fallback) const {
     const auto it = values_.find(option);
-    return it == values_.end() ? fallback : it->second;
+    return it == values_.end() ? fallback : it->second.back();
+}
+
+std::vector<std::string> Args::all(const std::string& option) const {
+    const auto it = values_.find(option);
+    return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string Args::required(const std::string& option) const {
@@ -55,6 +61,59 @@ double Args::number(const std::string& option, double fallback) const {
     const double v = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || *end != '\0' || !std::isfinite(v)) {
         throw UsageError(option + ": expected a number, got '" + text + "'");
+    }
+    return v;
+}
+
+double Args::positive(const std::string& option, double fallback) const {
+    const double v = number(option, fallback);
+    if (!(v > 0.0)) throw UsageError(option + ": expected a number > 0, got '" + value(option) + "'");
+    return v;
+}
+
+namespace {
+std::string joined(const std::vector<std::string>& items, const char* separator) {
+    std::string out;
+    for (const auto& item : items) out += (out.empty() ? "" : separator) + item;
+    return out;
+}
+}  // namespace
+
+std::string Args::choice(const std::string& option, const std::vector<std::string>& choices, const std::string& fallback) const {
+    if (!has(option)) return fallback;
+    const std::string v = value(option);
+    if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+        throw UsageError(option + ": expected " + joined(choices, " or ") + ", got '" + v + "'");
+    }
+    return v;
+}
+
+std::vector<std::string> Args::list(const std::string& option, const std::vector<std::string>& fallback,
+                                    const std::vector<std::string>& choices) const {
+    if (!has(option)) return fallback;
+    std::vector<std::string> items;
+    std::stringstream ss(value(option));
+    for (std::string item; std::getline(ss, item, ',');) {
+        if (item.empty()) continue;
+        if (!choices.empty() && std::find(choices.begin(), choices.end(), item) == choices.end()) {
+            throw UsageError(option + ": expected " + joined(choices, ", ") + ", got '" + item + "'");
+        }
+        items.push_back(item);
+    }
+    if (items.empty()) throw UsageError(option + ": an empty list");
+    return items;
+}
+
+std::vector<double> Args::positives(const std::string& option, const std::vector<double>& fallback) const {
+    if (!has(option)) return fallback;
+    std::vector<double> v;
+    for (const auto& item : list(option, {})) {
+        char* end = nullptr;
+        const double x = std::strtod(item.c_str(), &end);
+        if (end == item.c_str() || *end != '\0' || !std::isfinite(x) || !(x > 0.0)) {
+            throw UsageError(option + ": expected numbers > 0, got '" + item + "'");
+        }
+        v.push_back(x);
     }
     return v;
 }

@@ -20,19 +20,30 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// --name value options and --flag switches; --help prints the usage and exits 0.
+// --name value options and --flag switches; --help prints the usage and exits 0.  An option
+// given twice keeps both values: value() is the last, all() every one (repeatable options).
 class Args {
 public:
     Args(int argc, char** argv, const char* usage, const std::vector<std::string>& value_options,
          const std::vector<std::string>& flags);
     bool has(const std::string& option) const { return values_.count(option) != 0; }
     std::string value(const std::string& option, const std::string& fallback = "") const;
+    std::vector<std::string> all(const std::string& option) const;
     std::string required(const std::string& option) const;
     long integer(const std::string& option, long fallback) const;
     double number(const std::string& option, double fallback) const;
+    double positive(const std::string& option, double fallback) const;
+    // One of `choices` (the fallback when absent).
+    std::string choice(const std::string& option, const std::vector<std::string>& choices, const std::string& fallback) const;
+    // A comma-separated list (the fallback when absent), each item one of `choices`, or any item
+    // when `choices` is empty; an empty list is an error.
+    std::vector<std::string> list(const std::string& option, const std::vector<std::string>& fallback,
+                                  const std::vector<std::string>& choices = {}) const;
+    // A comma-separated list of numbers > 0 (the fallback when absent).
+    std::vector<double> positives(const std::string& option, const std::vector<double>& fallback) const;
 
 private:
-    std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> values_;
 };
 
 // Runs an executable's body and turns errors into a one-line message and an exit code.

@@ -48,18 +48,6 @@ Prints, per derivative, the RMS residual of the fit. Exit status: 0, 1 failure, 
 
 const char* kNames[8] = {"H1", "H2", "H3", "H4", "A1", "A2", "A3", "A4"};
 
-std::vector<double> parse_list(const std::string& text) {
-    std::vector<double> v;
-    std::stringstream ss(text);
-    for (std::string item; std::getline(ss, item, ',');) {
-        char* end = nullptr;
-        const double x = std::strtod(item.c_str(), &end);
-        if (end == item.c_str() || *end != '\0' || !(x > 0.0)) throw cli::UsageError("--k: '" + item + "' is not a k > 0");
-        v.push_back(x);
-    }
-    return v;
-}
-
 double value_of(const aero::FlutterDerivatives& fd, int i) { return i < 4 ? fd.H[static_cast<std::size_t>(i)] : fd.A[static_cast<std::size_t>(i - 4)]; }
 
 std::string yaml_list(const aero::IndicialFunction& f, bool b) {
@@ -77,7 +65,7 @@ int write_derivatives_of(const cli::Args& args) {
     const auto deck = config::load_deck_file(path.string());
     std::vector<double> ks;
     if (args.has("--k")) {
-        ks = parse_list(args.value("--k"));
+        ks = args.positives("--k", {});
     } else {
         for (int i = 0; i < 16; ++i) ks.push_back(0.05 * std::pow(40.0, i / 15.0));
     }

@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "cli/args.hpp"
 #include "config/deck_loader.hpp"
 #include "tools/forced_oscillation.hpp"
 #include "tools/published_results.hpp"
@@ -72,91 +73,34 @@ struct Options {
     std::string from_records;
 };
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-std::vector<std::string> split(const std::string& list) {
-    std::vector<std::string> items;
-    std::stringstream ss(list);
-    for (std::string item; std::getline(ss, item, ',');) {
-        if (!item.empty()) items.push_back(item);
-    }
-    return items;
-}
-
-double parse_positive(const std::string& text, const std::string& option) {
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v <= 0.0) {
-        throw UsageError(option + ": expected a positive number, got '" + text + "'");
-    }
-    return v;
-}
-
-Options parse(int argc, char** argv) {
+Options parse(const cli::Args& args) {
     Options o;
-    for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) throw UsageError(arg + " needs a value");
-            return argv[++i];
-        };
-        if (arg == "--help" || arg == "-h") {
-            std::cout << kUsage;
-            std::exit(0);
-        } else if (arg == "--deck") {
-            o.decks.push_back(value());
-        } else if (arg == "--input") {
-            o.inputs.clear();
-            for (const auto& s : split(value())) {
-                if (s == "alpha") o.inputs.push_back(tools::ForcedInput::alpha);
-                else if (s == "heave") o.inputs.push_back(tools::ForcedInput::heave);
-                else throw UsageError("--input: expected alpha or heave, got '" + s + "'");
-            }
-        } else if (arg == "--k") {
-            o.ks.clear();
-            for (const auto& s : split(value())) o.ks.push_back(parse_positive(s, "--k"));
-        } else if (arg == "--ds") {
-            o.ds = parse_positive(value(), "--ds");
-        } else if (arg == "--scheme") {
-            o.schemes.clear();
-            for (const auto& s : split(value())) {
-                if (s == "exact") o.schemes.push_back(aero::MemoryScheme::exact);
-                else if (s == "thesis") o.schemes.push_back(aero::MemoryScheme::thesis_sum);
-                else throw UsageError("--scheme: expected exact or thesis, got '" + s + "'");
-            }
-        } else if (arg == "--interpolation") {
-            const std::string mode = value();
-            if (mode == "linear") o.interpolation = aero::InputInterpolation::linear;
-            else if (mode == "quadratic") o.interpolation = aero::InputInterpolation::quadratic;
-            else throw UsageError("--interpolation: expected linear or quadratic, got '" + mode + "'");
-        } else if (arg == "--memory-length") {
-            o.memory_length = parse_positive(value(), "--memory-length");
-        } else if (arg == "--csv") {
-            o.csv = value();
-        } else if (arg == "--plots") {
-            o.plots = value();
-        } else if (arg == "--write-span") {
-            o.write_span = value();
-        } else if (arg == "--from-records") {
-            o.from_records = value();
-        } else if (arg == "--domain") {
-            const std::string text = value();
-            char* end = nullptr;
-            const long d = std::strtol(text.c_str(), &end, 10);
-            if (end == text.c_str() || *end != '\0' || d < 0 || d > 232) {
-                throw UsageError("--domain: expected a whole number 0..232, got '" + text + "'");
-            }
-            o.domain = static_cast<int>(d);
-        } else {
-            throw UsageError("unknown option '" + arg + "' (see --help)");
-        }
+    o.decks = args.all("--deck");
+    o.inputs.clear();
+    for (const auto& s : args.list("--input", {"alpha", "heave"}, {"alpha", "heave"})) {
+        o.inputs.push_back(s == "alpha" ? tools::ForcedInput::alpha : tools::ForcedInput::heave);
     }
+    o.ks = args.positives("--k", o.ks);
+    o.ds = args.positive("--ds", o.ds);
+    o.schemes.clear();
+    for (const auto& s : args.list("--scheme", {"exact", "thesis"}, {"exact", "thesis"})) {
+        o.schemes.push_back(s == "exact" ? aero::MemoryScheme::exact : aero::MemoryScheme::thesis_sum);
+    }
+    if (args.choice("--interpolation", {"quadratic", "linear"}, "quadratic") == "linear") {
+        o.interpolation = aero::InputInterpolation::linear;
+    }
+    o.memory_length = args.positive("--memory-length", o.memory_length);
+    o.csv = args.value("--csv");
+    o.plots = args.value("--plots");
+    o.write_span = args.value("--write-span");
+    o.from_records = args.value("--from-records");
+    const long domain = args.integer("--domain", 0);
+    if (domain < 0 || domain > 232) throw cli::UsageError("--domain: expected a whole number 0..232");
+    o.domain = static_cast<int>(domain);
     if (o.decks.empty()) o.decks = {"akashi", "tsurumi"};
-    if (o.inputs.empty() || o.ks.empty() || o.schemes.empty()) throw UsageError("empty --input, --k or --scheme list");
+    if (o.inputs.empty() || o.ks.empty() || o.schemes.empty()) throw cli::UsageError("empty --input, --k or --scheme list");
     if (!o.write_span.empty() && (o.ks.size() != 1 || o.schemes.size() != 1)) {
-        throw UsageError("--write-span needs exactly one --k and one --scheme");
+        throw cli::UsageError("--write-span needs exactly one --k and one --scheme");
     }
     return o;
 }
@@ -446,54 +390,51 @@ RecordedRuns analyse_records(const Options& o) {
     return runs;
 }
 
+int run(int argc, char** argv) {
+    const cli::Args args(argc, argv, kUsage,
+                         {"--deck", "--input", "--k", "--ds", "--scheme", "--interpolation", "--memory-length", "--csv", "--plots",
+                          "--write-span", "--domain", "--from-records"},
+                         {});
+    const Options o = parse(args);
+    std::vector<NamedDeck> decks;
+    for (const auto& d : o.decks) decks.push_back(load(d));
+    if (!o.write_span.empty()) {
+        write_validation_span(decks, o);
+        return 0;
+    }
+    std::vector<Row> rows;
+    RecordedRuns recorded;
+    if (!o.from_records.empty()) {
+        recorded = analyse_records(o);
+        rows = recorded.rows;
+        decks = recorded.decks;
+    } else {
+        rows = run_cases(decks, o, o.ks, false);
+    }
+    std::FILE* table = o.csv == "-" ? stderr : stdout;
+    print_table(table, rows, o);
+    if (o.csv == "-") {
+        write_csv(std::cout, rows);
+    } else if (!o.csv.empty()) {
+        std::ofstream out(o.csv);
+        if (!out) throw std::runtime_error("cannot write " + o.csv);
+        write_csv(out, rows);
+    }
+    if (!o.plots.empty()) {
+        if (o.from_records.empty()) write_in_process_plots(decks, o);
+        else write_plots(decks, o, rows, recorded.histories);
+        std::fprintf(table, "\nPlots and their data written to %s\n", o.plots.c_str());
+    }
+    if (!o.from_records.empty()) {
+        std::fprintf(table, "\nLoads through DDS vs the in-process model, largest relative difference: %.3g (bound 1e-12)\n",
+                     recorded.worst_difference);
+        if (!(recorded.worst_difference <= 1e-12)) return 1;
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-    Options o;
-    std::vector<NamedDeck> decks;
-    try {
-        o = parse(argc, argv);
-        for (const auto& d : o.decks) decks.push_back(load(d));
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "windloads-validate: %s\n", e.what());
-        return 2;
-    }
-    try {
-        if (!o.write_span.empty()) {
-            write_validation_span(decks, o);
-            return 0;
-        }
-        std::vector<Row> rows;
-        RecordedRuns recorded;
-        if (!o.from_records.empty()) {
-            recorded = analyse_records(o);
-            rows = recorded.rows;
-            decks = recorded.decks;
-        } else {
-            rows = run_cases(decks, o, o.ks, false);
-        }
-        std::FILE* table = o.csv == "-" ? stderr : stdout;
-        print_table(table, rows, o);
-        if (o.csv == "-") {
-            write_csv(std::cout, rows);
-        } else if (!o.csv.empty()) {
-            std::ofstream out(o.csv);
-            if (!out) throw std::runtime_error("cannot write " + o.csv);
-            write_csv(out, rows);
-        }
-        if (!o.plots.empty()) {
-            if (o.from_records.empty()) write_in_process_plots(decks, o);
-            else write_plots(decks, o, rows, recorded.histories);
-            std::fprintf(table, "\nPlots and their data written to %s\n", o.plots.c_str());
-        }
-        if (!o.from_records.empty()) {
-            std::fprintf(table, "\nLoads through DDS vs the in-process model, largest relative difference: %.3g (bound 1e-12)\n",
-                         recorded.worst_difference);
-            if (!(recorded.worst_difference <= 1e-12)) return 1;
-        }
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "windloads-validate: %s\n", e.what());
-        return 1;
-    }
-    return 0;
+    return cli::run_main("windloads-validate", [&] { return run(argc, argv); });
 }

@@ -41,7 +41,7 @@ target_include_directories(windloads_wind PUBLIC src)
 target_link_libraries(windloads_wind PUBLIC Eigen3::Eigen)
 
 # Example structural models and partitioned coupling (pure).
-add_library(windloads_structure src/structure/section_oscillator.cpp src/structure/coupling.cpp src/structure/flutter.cpp)
+add_library(windloads_structure src/structure/section_oscillator.cpp src/structure/modal_structure.cpp src/structure/coupling.cpp src/structure/flutter.cpp)
 target_link_libraries(windloads_structure PUBLIC windloads_aero Eigen3::Eigen)
 
 # Identification of indicial functions from flutter derivatives (pure; Eigen's LM).

@@ -104,17 +104,29 @@ std::vector<std::string> Args::list(const std::string& option, const std::vector
     return items;
 }
 
+namespace {
+// One item of a number list: finite, and > 0 when `positive`.
+double list_number(const std::string& option, const std::string& item, bool positive) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0' || !std::isfinite(x) || (positive && !(x > 0.0))) {
+        throw UsageError(option + ": expected numbers" + (positive ? " > 0" : "") + ", got '" + item + "'");
+    }
+    return x;
+}
+}  // namespace
+
+std::vector<double> Args::numbers(const std::string& option, const std::vector<double>& fallback) const {
+    if (!has(option)) return fallback;
+    std::vector<double> v;
+    for (const auto& item : list(option, {})) v.push_back(list_number(option, item, false));
+    return v;
+}
+
 std::vector<double> Args::positives(const std::string& option, const std::vector<double>& fallback) const {
     if (!has(option)) return fallback;
     std::vector<double> v;
-    for (const auto& item : list(option, {})) {
-        char* end = nullptr;
-        const double x = std::strtod(item.c_str(), &end);
-        if (end == item.c_str() || *end != '\0' || !std::isfinite(x) || !(x > 0.0)) {
-            throw UsageError(option + ": expected numbers > 0, got '" + item + "'");
-        }
-        v.push_back(x);
-    }
+    for (const auto& item : list(option, {})) v.push_back(list_number(option, item, true));
     return v;
 }
 

@@ -39,7 +39,8 @@ public:
     // when `choices` is empty; an empty list is an error.
     std::vector<std::string> list(const std::string& option, const std::vector<std::string>& fallback,
                                   const std::vector<std::string>& choices = {}) const;
-    // A comma-separated list of numbers > 0 (the fallback when absent).
+    // A comma-separated list of finite numbers, or of numbers > 0 (the fallback when absent).
+    std::vector<double> numbers(const std::string& option, const std::vector<double>& fallback) const;
     std::vector<double> positives(const std::string& option, const std::vector<double>& fallback) const;
 
 private:

@@ -1,31 +1,115 @@
 #include "config/structure.hpp"
 
+#include <algorithm>
+
+#include "config/span.hpp"
 #include "config/yaml_reader.hpp"
 
 namespace windloads::config {
 
-static StructureConfig load_structure_file_unguarded(const std::string& path) {
+namespace {
+
+double damping_ratio(MapReader& r, const std::string& key) {
+    const YAML::Node n = r.required(key);
+    const double z = to_number(n, r, key);
+    if (z < 0.0 || z >= 1.0) r.fail(n, key, "expected a damping ratio in [0, 1)");
+    return z;
+}
+
+ModeConfig read_mode(const YAML::Node& node, const std::string& file, std::size_t index) {
+    const std::string where = "modes[" + std::to_string(index) + "]";
+    MapReader r(node, file, where);
+    ModeConfig m;
+    m.line = node.Mark().line + 1;
+    m.name = r.text("name");
+    m.frequency_hz = r.positive("frequency_hz");
+    m.damping = damping_ratio(r, "damping");
+    if (r.has("generalized_mass")) m.generalized_mass = r.positive("generalized_mass");
+    MapReader s = r.map("shape");
+    m.y = s.numbers("y");
+    const YAML::Node y_node = s.optional("y");
+    if (m.y.size() < 2) s.fail(y_node, "y", "expected at least two positions");
+    for (std::size_t i = 1; i < m.y.size(); ++i) {
+        if (!(m.y[i] > m.y[i - 1])) s.fail(y_node, "y", "expected increasing positions");
+    }
+    for (const char* key : {"heave", "pitch"}) {
+        auto& values = std::string(key) == "heave" ? m.heave : m.pitch;
+        if (!s.has(key)) {
+            values.assign(m.y.size(), 0.0);
+            continue;
+        }
+        values = s.numbers(key);
+        if (values.size() != m.y.size()) s.fail(s.optional(key), key, "expected one value per position in 'y'");
+    }
+    s.finish();
+    r.finish();
+    return m;
+}
+
+StructureConfig load_unguarded(const std::string& path) {
     const YAML::Node root = parse_yaml_file(path);
     MapReader r(root, path, "");
     StructureConfig c;
+    c.file = path;
     c.name = r.text("name");
     r.optional("description");
-    auto& s = c.section;
-    s.mass = r.positive("mass");
-    s.inertia = r.positive("inertia");
-    s.heave_frequency = r.positive("heave_frequency");
-    s.pitch_frequency = r.positive("pitch_frequency");
-    for (const auto& [key, target] : {std::pair<const char*, double*>{"heave_damping", &s.heave_damping}, {"pitch_damping", &s.pitch_damping}}) {
-        const YAML::Node n = r.required(key);
-        *target = to_number(n, r, key);
-        if (*target < 0.0 || *target >= 1.0) r.fail(n, key, "expected a damping ratio in [0, 1)");
+    if (r.has("modes")) {
+        c.mass = r.positive("mass");
+        c.inertia = r.positive("inertia");
+        const YAML::Node modes = r.required("modes");
+        if (!modes.IsSequence() || modes.size() == 0) r.fail(modes, "modes", "expected a list of modes");
+        for (std::size_t i = 0; i < modes.size(); ++i) c.modes.push_back(read_mode(modes[i], path, i));
+    } else {
+        structure::SectionOscillator s;
+        s.mass = r.positive("mass");
+        s.inertia = r.positive("inertia");
+        s.heave_frequency = r.positive("heave_frequency");
+        s.pitch_frequency = r.positive("pitch_frequency");
+        s.heave_damping = damping_ratio(r, "heave_damping");
+        s.pitch_damping = damping_ratio(r, "pitch_damping");
+        c.section = s;
     }
     r.finish();
     return c;
 }
 
+// The shape table at y, linear in between; throws outside the table.
+double shape_at(const ModeConfig& m, const std::vector<double>& values, double y, const std::string& file) {
+    if (y < m.y.front() || y > m.y.back()) {
+        throw ConfigError(file + ":" + std::to_string(m.line) + ": mode '" + m.name + "': a section at y = " + std::to_string(y) +
+                          " m lies outside its shape table (" + std::to_string(m.y.front()) + " .. " + std::to_string(m.y.back()) + " m)");
+    }
+    const auto hi = std::max<std::size_t>(1, static_cast<std::size_t>(std::upper_bound(m.y.begin(), m.y.end(), y) - m.y.begin()));
+    const std::size_t b = std::min(hi, m.y.size() - 1), a = b - 1;
+    const double f = (y - m.y[a]) / (m.y[b] - m.y[a]);
+    return values[a] + f * (values[b] - values[a]);
+}
+
+}  // namespace
+
 StructureConfig load_structure_file(const std::string& path) {
-    return reading(path, [&] { return load_structure_file_unguarded(path); });
+    return reading(path, [&] { return load_unguarded(path); });
+}
+
+structure::ModalStructure span_structure(const StructureConfig& c, const SpanConfig& span) {
+    if (!c.modal()) return structure::independent_sections(std::vector<structure::SectionOscillator>(span.sections.size(), *c.section));
+    structure::ModalStructure s;
+    for (const auto& sec : span.sections) s.force_length.push_back(sec.influence_length);
+    for (const auto& m : c.modes) {
+        structure::Mode mode{m.name, 0.0, m.frequency_hz, m.damping, {}, {}};
+        for (const auto& sec : span.sections) {
+            mode.heave.push_back(shape_at(m, m.heave, sec.y, c.file));
+            mode.pitch.push_back(shape_at(m, m.pitch, sec.y, c.file));
+        }
+        mode.generalized_mass = m.generalized_mass ? *m.generalized_mass
+                                                   : structure::lumped_generalized_mass(mode, s.force_length, c.mass, c.inertia);
+        if (!(mode.generalized_mass > 0.0)) {
+            throw ConfigError(c.file + ":" + std::to_string(m.line) + ": mode '" + m.name +
+                              "': its shape is zero at every section of " + span.file);
+        }
+        s.modes.push_back(std::move(mode));
+    }
+    return s;
 }
 
 }  // namespace windloads::config

@@ -1,18 +1,44 @@
-// Structure configs (config/structures/*.yaml): the section oscillator of every section.
+// Structure configs (config/structures/*.yaml), one of two kinds:
+//   a section oscillator (mass, inertia, heave/pitch frequency and damping) for every section;
+//   a modal span: the deck's mass and inertia per length and its modes, each with frequency,
+//   damping and a shape (heave and pitch against the spanwise position y, linear in between).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
 
 namespace windloads::config {
 
+struct SpanConfig;
+
+struct ModeConfig {
+    std::string name;
+    double frequency_hz = 0.1, damping = 0.005;
+    std::optional<double> generalized_mass;  // default: lumped at the sections from mass and inertia
+    std::vector<double> y, heave, pitch;     // the shape table
+    int line = 0;                            // where it is in the file (for errors)
+};
+
 struct StructureConfig {
     std::string name;
-    structure::SectionOscillator section;
+    std::string file;
+    std::optional<structure::SectionOscillator> section;  // the section kind
+    double mass = 0.0, inertia = 0.0;                      // the modal kind: [kg/m], [kg m^2/m]
+    std::vector<ModeConfig> modes;
+    bool modal() const { return !section.has_value(); }
 };
 
 // Throws ConfigError naming file, line and key.
 StructureConfig load_structure_file(const std::string& path);
+
+// The structure of a span: its modes sampled at the sections' y, forces through their influence
+// lengths, generalized masses lumped at the sections (unless given); for the section kind, every
+// section on its own springs.  Throws ConfigError naming the mode when a section lies outside a
+// shape table or a shape has no generalized mass.
+structure::ModalStructure span_structure(const StructureConfig& structure, const SpanConfig& span);
 
 }  // namespace windloads::config

@@ -32,6 +32,7 @@ void InProcessLoads::commit(long long) {
 }
 
 namespace {
+// The interface unknowns of the implicit iteration: every section's h, h', alpha, alpha'.
 std::vector<double> unknowns(const std::vector<OscillatorState>& x) {
     std::vector<double> v;
     for (const auto& s : x) v.insert(v.end(), {s.h, s.hdot, s.alpha, s.alphadot});
@@ -52,43 +53,68 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
     return s;
 }
 
-std::vector<OscillatorState> advance(const std::vector<SectionOscillator>& structure, const std::vector<OscillatorState>& x,
-                                     double dt, const std::vector<SectionForce>& f) {
-    std::vector<OscillatorState> y;
-    for (std::size_t i = 0; i < x.size(); ++i) y.push_back(newmark_step(structure[i], x[i], dt, f[i].lift, f[i].moment));
-    return y;
+void split(const std::vector<SectionForce>& f, std::vector<double>& lift, std::vector<double>& moment) {
+    lift.clear();
+    moment.clear();
+    for (const auto& x : f) {
+        lift.push_back(x.lift);
+        moment.push_back(x.moment);
+    }
+}
+
+ModalState advance(const ModalStructure& structure, const ModalState& x, double dt, const std::vector<SectionForce>& f) {
+    std::vector<double> lift, moment;
+    split(f, lift, moment);
+    return newmark_step(structure, x, dt, lift, moment);
+}
+
+StepRecord record(const ModalStructure& structure, double t, const ModalState& x, const std::vector<SectionForce>& f, int iterations) {
+    return {t, section_states(structure, x), f, iterations, x.q};
 }
 }  // namespace
 
 std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& structure, const std::vector<double>& static_angles,
-                                    std::vector<OscillatorState> x, LoadProvider& loads, const CouplingSettings& s) {
-    if (structure.size() != x.size() || structure.size() != static_angles.size()) {
-        throw std::invalid_argument("one oscillator, static angle and initial state per section");
+                                    std::vector<OscillatorState> initial, LoadProvider& loads, const CouplingSettings& settings) {
+    if (structure.size() != initial.size()) throw std::invalid_argument("one oscillator and initial state per section");
+    return run_coupled(independent_sections(structure), static_angles, independent_state(initial), loads, settings);
+}
+
+std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::vector<double>& static_angles, ModalState x,
+                                    LoadProvider& loads, const CouplingSettings& s) {
+    check(structure);
+    if (structure.sections() != static_angles.size() || x.q.size() != structure.modes.size()) {
+        throw std::invalid_argument("one static angle per section and one initial coordinate per mode");
     }
+    x.qdot.resize(x.q.size(), 0.0);
+    x.qddot.resize(x.q.size(), 0.0);
     const double dt = s.time_step;
     std::vector<StepRecord> history;
-    auto force = loads.exchange(0, 0, 0.0, kinematics(unknowns(x), static_angles));
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = with_accelerations(structure[i], x[i], force[i].lift, force[i].moment);
-    history.push_back({0.0, x, force, 1});
+    auto force = loads.exchange(0, 0, 0.0, kinematics(unknowns(section_states(structure, x)), static_angles));
+    {
+        std::vector<double> lift, moment;
+        split(force, lift, moment);
+        x = with_accelerations(structure, x, lift, moment);
+    }
+    history.push_back(record(structure, 0.0, x, force, 1));
 
     for (long long n = 1; n < s.steps; ++n) {
         const double t = static_cast<double>(n) * dt;
         // The explicit step, also the implicit predictor: the structure moved by the last loads.
         auto predicted = advance(structure, x, dt, force);
         if (s.scheme == Coupling::explicit_staggered) {
-            force = loads.exchange(n, 0, t, kinematics(unknowns(predicted), static_angles));
+            force = loads.exchange(n, 0, t, kinematics(unknowns(section_states(structure, predicted)), static_angles));
             x = predicted;
-            history.push_back({t, x, force, 1});
+            history.push_back(record(structure, t, x, force, 1));
             continue;
         }
-        std::vector<double> v = unknowns(predicted), r_prev;
+        std::vector<double> v = unknowns(section_states(structure, predicted)), r_prev;
         double omega = s.initial_relaxation;
         bool converged = false;
         int i = 1;
         for (; i <= s.max_iterations; ++i) {
             const auto trial_force = loads.exchange(n, i, t, kinematics(v, static_angles));
             const auto moved = advance(structure, x, dt, trial_force);
-            const auto v_new = unknowns(moved);
+            const auto v_new = unknowns(section_states(structure, moved));
             std::vector<double> r(v.size());
             for (std::size_t k = 0; k < v.size(); ++k) r[k] = v_new[k] - v[k];
             if (std::sqrt(dot(r, r)) <= s.tolerance * (std::sqrt(dot(v_new, v_new)) + 1e-12)) {
@@ -111,7 +137,7 @@ std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& struct
             throw std::runtime_error("step " + std::to_string(n) + ": no convergence in " + std::to_string(s.max_iterations) +
                                      " iterations");
         }
-        history.push_back({t, x, force, i});
+        history.push_back(record(structure, t, x, force, i));
     }
     return history;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "aero/section_model.hpp"
+#include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
 
 namespace windloads::structure {
@@ -65,10 +66,17 @@ struct StepRecord {
     std::vector<OscillatorState> state;    // per section, deviation from the static angle
     std::vector<SectionForce> force;       // committed loads
     int iterations;                        // exchanges this step took
+    std::vector<double> modal;             // the modal coordinates q_j
 };
 
-// Runs the coupled simulation from the initial states (static angles added to alpha for the
-// aerodynamics).  Throws std::runtime_error when an implicit step does not converge.
+// Runs the coupled simulation of a modal structure from its initial modal state (missing
+// velocities and accelerations: zero and consistent with the first loads; static angles added
+// to alpha for the aerodynamics).  The implicit iteration relaxes the sections' motion (the
+// interface), not the modal coordinates.  Throws std::runtime_error when an implicit step does
+// not converge, std::invalid_argument on a structure that does not fit the sections.
+std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::vector<double>& static_angles,
+                                    ModalState initial, LoadProvider& loads, const CouplingSettings& settings);
+// The same for sections each on its own springs (independent_sections).
 std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& structure, const std::vector<double>& static_angles,
                                     std::vector<OscillatorState> initial, LoadProvider& loads, const CouplingSettings& settings);
 

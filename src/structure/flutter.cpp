@@ -108,21 +108,29 @@ FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynam
 namespace windloads::structure {
 
 DecayEstimate decay_damping(const std::vector<double>& t, const std::vector<double>& x, double skip) {
-    std::vector<double> times, logs;
+    // The extrema (parabola through the three samples around each), then the half swings between
+    // successive ones: |x_k - x_k-1| / 2 does not see a static offset (a deck under mean wind
+    // oscillates about its deflected shape, not about zero).
+    std::vector<double> at, value;
     for (std::size_t i = 1; i + 1 < x.size(); ++i) {
         if (t[i] < skip) continue;
         const bool peak = (x[i] > x[i - 1] && x[i] >= x[i + 1]) || (x[i] < x[i - 1] && x[i] <= x[i + 1]);
-        if (peak && x[i] != 0.0) {
-            // parabola through the three samples: the extremum between them
-            const double a = 0.5 * (x[i + 1] + x[i - 1]) - x[i], b = 0.5 * (x[i + 1] - x[i - 1]);
-            const double dt = t[i + 1] - t[i];
-            const double shift = a != 0.0 ? -b / (2.0 * a) : 0.0;
-            times.push_back(t[i] + shift * dt);
-            logs.push_back(std::log(std::abs(x[i] - b * b / (4.0 * a == 0.0 ? 1.0 : 4.0 * a))));
+        if (!peak) continue;
+        const double a = 0.5 * (x[i + 1] + x[i - 1]) - x[i], b = 0.5 * (x[i + 1] - x[i - 1]);
+        const double shift = a != 0.0 ? -b / (2.0 * a) : 0.0;
+        at.push_back(t[i] + shift * (t[i + 1] - t[i]));
+        value.push_back(a != 0.0 ? x[i] - b * b / (4.0 * a) : x[i]);
+    }
+    std::vector<double> times, logs;
+    for (std::size_t k = 1; k < at.size(); ++k) {
+        const double swing = 0.5 * std::abs(value[k] - value[k - 1]);
+        if (swing > 0.0) {
+            times.push_back(0.5 * (at[k] + at[k - 1]));
+            logs.push_back(std::log(swing));
         }
     }
     DecayEstimate e;
-    e.extrema = static_cast<int>(times.size());
+    e.extrema = static_cast<int>(at.size());
     if (times.size() < 4) return e;
     double st = 0, sl = 0, stt = 0, stl = 0;
     const double n = static_cast<double>(times.size());

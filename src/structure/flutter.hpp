@@ -42,8 +42,9 @@ FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynam
 namespace windloads::structure {
 
 // Damping ratio of a free decay x(t) dominated by one mode: a least-squares line through the
-// logarithms of the successive extrema |x| (after skip seconds) gives the decay rate sigma,
-// and the extrema's spacing the frequency f: zeta = sigma / sqrt(sigma^2 + (2 pi f)^2).
+// logarithms of the half swings between successive extrema (after skip seconds; a static offset
+// drops out) gives the decay rate sigma, and the extrema's spacing the frequency f:
+// zeta = sigma / sqrt(sigma^2 + (2 pi f)^2).
 // Growing responses give negative damping.  Needs at least four extrema.
 struct DecayEstimate {
     double damping = 0.0;

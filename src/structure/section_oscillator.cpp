@@ -6,8 +6,8 @@ namespace windloads::structure {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+}  // namespace
 
-// One degree of freedom: m u'' + c u' + k u = f.
 void newmark_dof(double m, double c, double k, double dt, double f, double& u, double& v, double& a, const NewmarkParameters& p) {
     const double u_pred = u + dt * v + dt * dt * (0.5 - p.beta) * a;
     const double v_pred = v + dt * (1.0 - p.gamma) * a;
@@ -16,7 +16,6 @@ void newmark_dof(double m, double c, double k, double dt, double f, double& u, d
     v = v_pred + p.gamma * dt * a_new;
     a = a_new;
 }
-}  // namespace
 
 OscillatorState newmark_step(const SectionOscillator& s, const OscillatorState& x, double dt, double lift, double moment,
                              const NewmarkParameters& p) {

@@ -29,6 +29,9 @@ struct NewmarkParameters {
     double gamma = 0.5;
 };
 
+// One degree of freedom, m u'' + c u' + k u = f: (u, v, a) at t -> at t + dt with f at t + dt.
+void newmark_dof(double m, double c, double k, double dt, double f, double& u, double& v, double& a, const NewmarkParameters& p);
+
 // The state at t + dt from the state at t and the loads at t + dt [N/m, N m/m].
 OscillatorState newmark_step(const SectionOscillator& s, const OscillatorState& x, double dt, double lift, double moment,
                              const NewmarkParameters& p = {});

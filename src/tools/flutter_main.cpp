@@ -85,7 +85,12 @@ int run(int argc, char** argv) {
                          {});
     if (args.has("--decay")) return decay(args);
     const auto deck = load_deck(args.required("--deck"));
-    const auto st = config::load_structure_file(args.required("--structure"));
+    const auto structure_file = config::load_structure_file(args.required("--structure"));
+    if (structure_file.modal()) {
+        throw cli::UsageError(structure_file.file + ": a modal structure; the frequency-domain flutter takes a section oscillator "
+                              "(mass, inertia, heave and pitch frequencies)");
+    }
+    const auto& st = *structure_file.section;
     const double rho = args.number("--air-density", 1.225);
     const double lo = args.number("--speed-min", 5.0), hi = args.number("--speed-max", 300.0);
     if (!(lo > 0.0 && hi > lo && rho > 0.0)) throw cli::UsageError("need 0 < --speed-min < --speed-max and --air-density > 0");
@@ -93,7 +98,7 @@ int run(int argc, char** argv) {
     std::printf("%8s | %9s %9s | %9s %9s\n", "U [m/s]", "f1 [Hz]", "zeta1", "f2 [Hz]", "zeta2");
     for (long i = 0; i < rows; ++i) {
         const double U = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(std::max(1L, rows - 1));
-        const auto m = structure::aeroelastic_modes(st.section, deck, rho, U);
+        const auto m = structure::aeroelastic_modes(st, deck, rho, U);
         std::printf("%8.2f | %9.4f %9.5f | %9.4f %9.5f\n", U, m[0].frequency, m[0].damping, m[1].frequency, m[1].damping);
     }
     if (args.has("--csv")) {
@@ -101,11 +106,11 @@ int run(int argc, char** argv) {
         out << "speed,frequency_1,damping_1,frequency_2,damping_2\n";
         for (int i = 0; i <= 400; ++i) {
             const double U = lo + (hi - lo) * i / 400.0;
-            const auto m = structure::aeroelastic_modes(st.section, deck, rho, U);
+            const auto m = structure::aeroelastic_modes(st, deck, rho, U);
             out << U << ',' << m[0].frequency << ',' << m[0].damping << ',' << m[1].frequency << ',' << m[1].damping << '\n';
         }
     }
-    const auto f = structure::flutter_speed(st.section, deck, rho, lo, hi);
+    const auto f = structure::flutter_speed(st, deck, rho, lo, hi);
     if (!f.found) {
         std::printf("no flutter between %.1f and %.1f m/s\n", lo, hi);
         return cli::kExitOk;

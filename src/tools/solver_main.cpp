@@ -16,9 +16,11 @@ namespace {
 
 const char* kUsage = R"(Usage: windloads-solver --span FILE --structure FILE [options]
 
-An example structural solver: every section of the span on springs (heave and pitch, per unit
-span, config/structures/*.yaml), integrated by Newmark's average acceleration and coupled to the
-wind loads of the section nodes over DDS (the windloads client library), or in-process.
+An example structural solver coupled to the wind loads of the section nodes over DDS (the
+windloads client library), or in-process. The structure (config/structures/*.yaml) is either
+every section on springs of its own (heave and pitch, per unit span) or the span's modes (their
+shapes sampled at the sections, forces through the sections' influence lengths): the modes
+couple the sections. Newmark's average acceleration per degree of freedom.
 
 Coupling:
   explicit   one exchange per step, the loads one step late (the thesis' coupling)
@@ -31,10 +33,12 @@ Options:
   --coupling MODE        explicit or implicit (default implicit)
   --tolerance X          implicit: relative change in motion (default 1e-8)
   --steps N              (default: the span's)
-  --initial-pitch RAD    initial rotation of every section (default 0.01)
-  --initial-heave M      initial vertical displacement (default 0)
+  --initial-pitch RAD    section structure: initial rotation of every section (default 0.01)
+  --initial-heave M      section structure: initial vertical displacement (default 0)
+  --initial-modes LIST   modal structure: initial modal coordinates, one per mode (default 0.01 each)
   --in-process           compute the loads in this process instead of asking the section nodes
   --out FILE             CSV of every step: time, iterations, then h, alpha, lift, moment per section
+                         (and q per mode for a modal structure)
   --timeout S            how long to wait for the sections (default 30)
   --domain N, --dds-config FILE   as for every node
   --help                 this text
@@ -67,7 +71,7 @@ private:
 
 int run(int argc, char** argv) {
     const cli::Args args(argc, argv, kUsage,
-                         {"--span", "--structure", "--coupling", "--tolerance", "--steps", "--initial-pitch", "--initial-heave",
+                         {"--span", "--structure", "--coupling", "--tolerance", "--steps", "--initial-pitch", "--initial-heave", "--initial-modes",
                           "--out", "--timeout", "--domain", "--dds-config"},
                          {"--in-process"});
     const auto span = config::load_span_file(args.required("--span"));
@@ -81,27 +85,37 @@ int run(int argc, char** argv) {
     settings.time_step = span.time_step;
     if (!(settings.tolerance > 0.0) || settings.steps < 1) throw cli::UsageError("--tolerance > 0 and --steps >= 1 needed");
 
-    std::vector<structure::SectionOscillator> oscillators;
+    const auto model = config::span_structure(structure, span);
     std::vector<double> static_angles;
-    std::vector<structure::OscillatorState> initial;
     std::vector<int> ids;
     std::vector<aero::SectionParameters> params;
     for (const auto& s : span.sections) {
-        oscillators.push_back(structure.section);
         static_angles.push_back(s.static_angle);
+        ids.push_back(s.id);
+        params.push_back(config::section_parameters(span, s));
+    }
+    structure::ModalState initial;
+    if (structure.modal()) {
+        if (args.has("--initial-pitch") || args.has("--initial-heave")) {
+            throw cli::UsageError("a modal structure starts from --initial-modes, not --initial-pitch or --initial-heave");
+        }
+        initial.q = args.numbers("--initial-modes", std::vector<double>(model.modes.size(), 0.01));
+        if (initial.q.size() != model.modes.size()) {
+            throw cli::UsageError("--initial-modes: expected " + std::to_string(model.modes.size()) + " values, one per mode");
+        }
+    } else {
+        if (args.has("--initial-modes")) throw cli::UsageError("--initial-modes needs a modal structure");
         structure::OscillatorState x;
         x.alpha = args.number("--initial-pitch", 0.01);
         x.h = args.number("--initial-heave", 0.0);
-        initial.push_back(x);
-        ids.push_back(s.id);
-        params.push_back(config::section_parameters(span, s));
+        initial = structure::independent_state(std::vector<structure::OscillatorState>(span.sections.size(), x));
     }
 
     const auto start = std::chrono::steady_clock::now();
     std::vector<structure::StepRecord> history;
     if (args.has("--in-process")) {
         structure::InProcessLoads loads(params);
-        history = structure::run_coupled(oscillators, static_angles, initial, loads, settings);
+        history = structure::run_coupled(model, static_angles, initial, loads, settings);
     } else {
         ClientOptions o;
         o.domain = static_cast<int>(args.integer("--domain", span.domain_id));
@@ -113,7 +127,7 @@ int run(int argc, char** argv) {
         NetworkLoads loads(ids, o);
         try {
             loads.client().wait_for_sections(o.timeout);
-            history = structure::run_coupled(oscillators, static_angles, initial, loads, settings);
+            history = structure::run_coupled(model, static_angles, initial, loads, settings);
         } catch (const ClientTimeout& e) {
             std::fprintf(stderr, "windloads-solver: %s\n", e.what());
             return cli::kExitPeerTimeout;
@@ -128,11 +142,17 @@ int run(int argc, char** argv) {
         out << "# windloads-solver: h [m, down], alpha [rad, nose-up, from the static angle], lift [N/m, down], moment [N m/m]\n";
         out << "time,iterations";
         for (int id : ids) out << ",h_" << id << ",alpha_" << id << ",lift_" << id << ",moment_" << id;
+        if (structure.modal()) {
+            for (std::size_t j = 1; j <= model.modes.size(); ++j) out << ",q_" << j;
+        }
         out << '\n';
         for (const auto& r : history) {
             out << r.time << ',' << r.iterations;
             for (std::size_t i = 0; i < ids.size(); ++i) {
                 out << ',' << r.state[i].h << ',' << r.state[i].alpha << ',' << r.force[i].lift << ',' << r.force[i].moment;
+            }
+            if (structure.modal()) {
+                for (double q : r.modal) out << ',' << q;
             }
             out << '\n';
         }

@@ -84,6 +84,25 @@ TEST(CouplingNetwork, ImplicitCouplingOverDdsEqualsTheInProcessRunBitForBit) {
     for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();  // the client said finished
 }
 
+TEST(CouplingNetwork, ModalSpanOverDdsEqualsTheInProcessRunBitForBit) {
+    // Three sections of two decks coupled through two shared modes of the structure.
+    CoupledRun r("modal", 58, {{"tsurumi", 120.0}, {"akashi", 40.0}, {"tsurumi", 100.0}}, 400);
+    std::ofstream(r.dir / "modes.yaml") << "name: two modes over three sections\nmass: 20000\ninertia: 1.8e6\nmodes:\n"
+                                        << "  - {name: bending, frequency_hz: 0.3, damping: 0.005, shape: {y: [0, 200], heave: [0.2, 1.0]}}\n"
+                                        << "  - {name: torsion, frequency_hz: 0.8, damping: 0.005,\n"
+                                        << "     shape: {y: [0, 100, 200], heave: [0, 0.05, 0], pitch: [0.3, 1.0, 0.6]}}\n";
+    const std::string modes = (r.dir / "modes.yaml").string();
+    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2")), s3(r.section(3), r.log("s3"));
+    Process net(r.solver("net.csv", {"--structure", modes, "--initial-modes", "0.02,0.01"}), r.log("net"));
+    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
+    Process local(r.solver("local.csv", {"--structure", modes, "--initial-modes", "0.02,0.01", "--in-process"}), r.log("local"));
+    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
+    const auto text = r.text("net.csv");
+    EXPECT_EQ(text, r.text("local.csv"));
+    EXPECT_NE(text.find(",q_1,q_2\n"), std::string::npos);
+    for (auto* s : {&s1, &s2, &s3}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();
+}
+
 TEST(CouplingNetwork, TrialCommitAndRollbackAreBitIdenticalToTheModel) {
     CoupledRun r("rollback", 52, {{"akashi", 35.0}}, 10);
     Process section(r.section(1), r.log("s1"));
@@ -146,7 +165,7 @@ TEST(CouplingNetwork, SectionKilledAndRestartedFromItsCheckpointChangesNothing) 
 TEST(CouplingNetwork, FlutterOnsetOverDdsWithinTwoPercentOfTheFrequencyDomain) {
     const auto deck = config::load_deck_file(kConfig + "/decks/tsurumi.yaml");
     const auto structure = config::load_structure_file(kStructure);
-    const auto fd = structure::flutter_speed(structure.section, deck, 1.225, 50.0, 300.0);
+    const auto fd = structure::flutter_speed(*structure.section, deck, 1.225, 50.0, 300.0);
     ASSERT_TRUE(fd.found);
     std::vector<double> speeds{0.97 * fd.speed, 1.03 * fd.speed}, damping;
     int domain = 54;

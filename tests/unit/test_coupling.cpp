@@ -12,7 +12,7 @@ using namespace windloads;
 
 namespace {
 structure::SectionOscillator tsurumi_like() {
-    return config::load_structure_file(WINDLOADS_CONFIG_DIR "/structures/tsurumi_section.yaml").section;
+    return *config::load_structure_file(WINDLOADS_CONFIG_DIR "/structures/tsurumi_section.yaml").section;
 }
 
 std::vector<structure::StepRecord> simulate(double U, double dt, double seconds, structure::Coupling scheme) {
@@ -106,6 +106,19 @@ TEST(Flutter, TimeDomainOnsetMatchesTheFrequencyDomainFlutterSpeed) {
     // and the modal damping itself, at one speed
     const auto modes = structure::aeroelastic_modes(s, deck, 1.225, below);
     EXPECT_NEAR(d_below.damping, modes[1].damping, 0.1 * modes[1].damping);
+}
+
+TEST(Decay, AStaticOffsetDoesNotBiasTheDamping) {
+    // A deck under mean wind oscillates about its deflected position.
+    const double zeta = 0.004, f = 0.14, w = 2.0 * 3.14159265358979323846 * f, wd = w * std::sqrt(1.0 - zeta * zeta);
+    std::vector<double> t, x;
+    for (int n = 0; n < 30000; ++n) {
+        t.push_back(0.01 * n);
+        x.push_back(0.05 + 0.01 * std::exp(-zeta * w * t.back()) * std::cos(wd * t.back()));
+    }
+    const auto d = structure::decay_damping(t, x, 10.0);
+    EXPECT_NEAR(d.damping, zeta, 0.01 * zeta);
+    EXPECT_NEAR(d.frequency, wd / (2.0 * 3.14159265358979323846), 1e-3 * f);
 }
 
 TEST(Checkpoint, StateRoundTripsExactlyAndRefusesAForeignOne) {

@@ -7,17 +7,13 @@
 
 #include "config/flutter_csv.hpp"
 #include "config/yaml_reader.hpp"
+#include "test_support.hpp"
 
 using namespace windloads;
 namespace fs = std::filesystem;
 
 namespace {
-std::string write(const std::string& name, const std::string& text) {
-    const auto dir = fs::temp_directory_path() / ("windloads_fcsv_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    std::ofstream(dir / name) << text;
-    return (dir / name).string();
-}
+std::string write(const std::string& name, const std::string& text) { return test_support::write_temp_file("fcsv", name, text).string(); }
 }  // namespace
 
 TEST(FlutterCsv, ReadsKOrSmallKAndColumnsInAnyOrder) {

@@ -8,6 +8,7 @@
 
 #include "config/span.hpp"
 #include "motion/forced_motion.hpp"
+#include "test_support.hpp"
 
 using namespace windloads;
 namespace fs = std::filesystem;
@@ -15,13 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-fs::path write_span(const std::string& name, const std::string& text) {
-    const auto dir = fs::temp_directory_path() / ("windloads_span_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const auto path = dir / name;
-    std::ofstream(path) << text;
-    return path;
-}
+fs::path write_span(const std::string& name, const std::string& text) { return test_support::write_temp_file("span", name, text); }
 
 std::string base(const std::string& motion_extra = "", const std::string& section_extra = "") {
     return "name: t\n"

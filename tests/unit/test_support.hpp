@@ -2,12 +2,24 @@
 #pragma once
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include "aero/section_model.hpp"
 #include "config/deck_loader.hpp"
 
 namespace windloads::test_support {
+
+// A real file with the text, in a folder of this test process (windloads_<tag>_<pid>).
+inline std::filesystem::path write_temp_file(const std::string& tag, const std::string& name, const std::string& text) {
+    const auto dir = std::filesystem::temp_directory_path() / ("windloads_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / name) << text;
+    return dir / name;
+}
 
 inline aero::DeckAerodynamics shipped_deck(const std::string& name) {
     return config::load_deck_file(std::string(WINDLOADS_CONFIG_DIR) + "/decks/" + name + ".yaml");

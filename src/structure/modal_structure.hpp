@@ -1,0 +1,65 @@
+// A deck as a set of structural modes, sampled at its wind-load sections: the span model of a
+// long-span bridge (sections that share modes are coupled through the structure).  With
+// q_j the modal coordinates, phi the mode shapes at the sections and l_i the influence lengths:
+//
+//     M_j (q_j'' + 2 zeta_j w_j q_j' + w_j^2 q_j) = Q_j = sum_i l_i (phi_h,ij L_i + phi_a,ij M_i)
+//     h_i = sum_j phi_h,ij q_j,      alpha_i - alpha_s,i = sum_j phi_a,ij q_j
+//
+// (Scanlan's signs: h and lift down, alpha and moment nose-up.)  Each mode is one degree of
+// freedom integrated by Newmark-beta as the section oscillator is.  A section on its own springs
+// is the special case of two modes per section, shape 1 at that section, l = 1 (per unit span):
+// independent_sections() gives it, with the same arithmetic as section_oscillator.hpp.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "structure/section_oscillator.hpp"
+
+namespace windloads::structure {
+
+struct Mode {
+    std::string name;
+    double generalized_mass = 1.0;  // M_j [kg m^2-ish: the unit of the shape squared times kg]
+    double frequency_hz = 0.1;
+    double damping = 0.005;         // zeta_j
+    std::vector<double> heave;      // phi_h at each section [m per unit q]
+    std::vector<double> pitch;      // phi_a at each section [rad per unit q]
+};
+
+struct ModalStructure {
+    std::vector<Mode> modes;
+    std::vector<double> force_length;  // l_i per section: influence length [m], or 1 per unit span
+    std::size_t sections() const { return force_length.size(); }
+};
+
+struct ModalState {
+    std::vector<double> q, qdot, qddot;
+};
+
+// Each section's heave and pitch as modes of their own (the example solver's section model).
+ModalStructure independent_sections(const std::vector<SectionOscillator>& sections);
+// The modal state of sections displaced as given (independent_sections only: shape 1 each).
+ModalState independent_state(const std::vector<OscillatorState>& sections);
+
+// Generalized mass of a shape for a deck of uniform mass m [kg/m] and inertia I [kg m^2/m]
+// lumped at the sections: sum_i l_i (m phi_h,i^2 + I phi_a,i^2).
+double lumped_generalized_mass(const Mode& shape, const std::vector<double>& force_length, double mass, double inertia);
+
+// The modal forces Q_j of the section loads (lift, moment per unit span).
+std::vector<double> modal_forces(const ModalStructure& s, const std::vector<double>& lift, const std::vector<double>& moment);
+
+// The state at t + dt from the state at t and the section loads at t + dt.
+ModalState newmark_step(const ModalStructure& s, const ModalState& x, double dt, const std::vector<double>& lift,
+                        const std::vector<double>& moment, const NewmarkParameters& p = {});
+// The accelerations consistent with the state and the loads at one time (to start a run).
+ModalState with_accelerations(const ModalStructure& s, ModalState x, const std::vector<double>& lift, const std::vector<double>& moment);
+
+// The sections' displacements, velocities and accelerations (pitch from the static angle).
+std::vector<OscillatorState> section_states(const ModalStructure& s, const ModalState& x);
+
+// Checks shapes against the number of sections and positive masses and frequencies; throws
+// std::invalid_argument naming the mode.
+void check(const ModalStructure& s);
+
+}  // namespace windloads::structure

@@ -62,10 +62,11 @@ void split(const std::vector<SectionForce>& f, std::vector<double>& lift, std::v
     }
 }
 
-ModalState advance(const ModalStructure& structure, const ModalState& x, double dt, const std::vector<SectionForce>& f) {
+ModalState advance(const ModalStructure& structure, const ModalState& x, double dt, const std::vector<SectionForce>& f,
+                   const NewmarkParameters& p) {
     std::vector<double> lift, moment;
     split(f, lift, moment);
-    return newmark_step(structure, x, dt, lift, moment);
+    return newmark_step(structure, x, dt, lift, moment, p);
 }
 
 StepRecord record(const ModalStructure& structure, double t, const ModalState& x, const std::vector<SectionForce>& f, int iterations) {
@@ -81,6 +82,13 @@ std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& struct
 
 std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::vector<double>& static_angles, ModalState x,
                                     LoadProvider& loads, const CouplingSettings& s) {
+    std::vector<StepRecord> history;
+    run_coupled(structure, static_angles, std::move(x), loads, s, history);
+    return history;
+}
+
+void run_coupled(const ModalStructure& structure, const std::vector<double>& static_angles, ModalState x, LoadProvider& loads,
+                 const CouplingSettings& s, std::vector<StepRecord>& history) {
     check(structure);
     if (structure.sections() != static_angles.size() || x.q.size() != structure.modes.size()) {
         throw std::invalid_argument("one static angle per section and one initial coordinate per mode");
@@ -88,7 +96,7 @@ std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::
     x.qdot.resize(x.q.size(), 0.0);
     x.qddot.resize(x.q.size(), 0.0);
     const double dt = s.time_step;
-    std::vector<StepRecord> history;
+    history.clear();
     auto force = loads.exchange(0, 0, 0.0, kinematics(unknowns(section_states(structure, x)), static_angles));
     {
         std::vector<double> lift, moment;
@@ -100,7 +108,7 @@ std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::
     for (long long n = 1; n < s.steps; ++n) {
         const double t = static_cast<double>(n) * dt;
         // The explicit step, also the implicit predictor: the structure moved by the last loads.
-        auto predicted = advance(structure, x, dt, force);
+        auto predicted = advance(structure, x, dt, force, s.integrator);
         if (s.scheme == Coupling::explicit_staggered) {
             force = loads.exchange(n, 0, t, kinematics(unknowns(section_states(structure, predicted)), static_angles));
             x = predicted;
@@ -113,7 +121,7 @@ std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::
         int i = 1;
         for (; i <= s.max_iterations; ++i) {
             const auto trial_force = loads.exchange(n, i, t, kinematics(v, static_angles));
-            const auto moved = advance(structure, x, dt, trial_force);
+            const auto moved = advance(structure, x, dt, trial_force, s.integrator);
             const auto v_new = unknowns(section_states(structure, moved));
             std::vector<double> r(v.size());
             for (std::size_t k = 0; k < v.size(); ++k) r[k] = v_new[k] - v[k];
@@ -139,7 +147,6 @@ std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::
         }
         history.push_back(record(structure, t, x, force, i));
     }
-    return history;
 }
 
 }  // namespace windloads::structure

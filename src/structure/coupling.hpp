@@ -59,6 +59,7 @@ struct CouplingSettings {
     double tolerance = 1e-8;   // on the change in motion, relative to its size (+ 1e-12 absolute)
     int max_iterations = 50;
     double initial_relaxation = 0.5;
+    NewmarkParameters integrator;  // average acceleration; NewmarkParameters::generalized_alpha(rho_inf)
 };
 
 struct StepRecord {
@@ -76,6 +77,11 @@ struct StepRecord {
 // not converge, std::invalid_argument on a structure that does not fit the sections.
 std::vector<StepRecord> run_coupled(const ModalStructure& structure, const std::vector<double>& static_angles,
                                     ModalState initial, LoadProvider& loads, const CouplingSettings& settings);
+// The same, appending every completed step to `history` as it goes: a run that stops (a motion
+// the model rejects, no convergence, a silent peer: the exception passes through) leaves the
+// steps before it there.
+void run_coupled(const ModalStructure& structure, const std::vector<double>& static_angles, ModalState initial,
+                 LoadProvider& loads, const CouplingSettings& settings, std::vector<StepRecord>& history);
 // The same for sections each on its own springs (independent_sections).
 std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& structure, const std::vector<double>& static_angles,
                                     std::vector<OscillatorState> initial, LoadProvider& loads, const CouplingSettings& settings);

@@ -58,12 +58,14 @@ ModalState newmark_step(const ModalStructure& s, const ModalState& x, double dt,
                         const std::vector<double>& moment, const NewmarkParameters& p) {
     const auto f = modal_forces(s, lift, moment);
     ModalState y = x;
+    y.force.resize(f.size(), 0.0);
     for (std::size_t j = 0; j < s.modes.size(); ++j) {
         const auto& m = s.modes[j];
         const double w = 2.0 * kPi * m.frequency_hz;
-        newmark_dof(m.generalized_mass, 2.0 * m.generalized_mass * m.damping * w, m.generalized_mass * w * w, dt, f[j], y.q[j],
-                    y.qdot[j], y.qddot[j], p);
+        newmark_dof(m.generalized_mass, 2.0 * m.generalized_mass * m.damping * w, m.generalized_mass * w * w, dt, y.force[j], f[j],
+                    y.q[j], y.qdot[j], y.qddot[j], p);
     }
+    y.force = f;
     return y;
 }
 
@@ -74,6 +76,7 @@ ModalState with_accelerations(const ModalStructure& s, ModalState x, const std::
         const double w = 2.0 * kPi * m.frequency_hz;
         x.qddot[j] = f[j] / m.generalized_mass - 2.0 * m.damping * w * x.qdot[j] - w * w * x.q[j];
     }
+    x.force = f;
     return x;
 }
 

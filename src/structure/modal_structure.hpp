@@ -35,6 +35,7 @@ struct ModalStructure {
 
 struct ModalState {
     std::vector<double> q, qdot, qddot;
+    std::vector<double> force;  // the modal forces at this time (generalized-alpha weighs them in)
 };
 
 // Each section's heave and pitch as modes of their own (the example solver's section model).

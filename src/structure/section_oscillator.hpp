@@ -24,15 +24,26 @@ struct OscillatorState {
     double alpha = 0.0, alphadot = 0.0, alphaddot = 0.0;  // deviation from the static angle
 };
 
+// Newmark's beta and gamma (average acceleration by default), and the generalized-alpha weights
+// of Chung and Hulbert (1993): the equation of motion holds at t + (1 - alpha_m) dt for the
+// inertia and t + (1 - alpha_f) dt for the rest, which damps the high frequencies a coarse time
+// step cannot resolve (spectral radius rho_inf there) and stays second-order accurate.
 struct NewmarkParameters {
     double beta = 0.25;
     double gamma = 0.5;
+    double alpha_m = 0.0;
+    double alpha_f = 0.0;
+    // rho_inf in [0, 1]: 1 is no numerical damping, 0 the most.
+    static NewmarkParameters generalized_alpha(double rho_inf);
 };
 
-// One degree of freedom, m u'' + c u' + k u = f: (u, v, a) at t -> at t + dt with f at t + dt.
-void newmark_dof(double m, double c, double k, double dt, double f, double& u, double& v, double& a, const NewmarkParameters& p);
+// One degree of freedom, m u'' + c u' + k u = f: (u, v, a) at t -> at t + dt, with the force
+// f_old at t (used by generalized-alpha only) and f_new at t + dt.
+void newmark_dof(double m, double c, double k, double dt, double f_old, double f_new, double& u, double& v, double& a,
+                 const NewmarkParameters& p);
 
-// The state at t + dt from the state at t and the loads at t + dt [N/m, N m/m].
+// The state at t + dt from the state at t and the loads at t + dt [N/m, N m/m] (Newmark only:
+// generalized-alpha needs the loads at t, which the modal structure's state keeps).
 OscillatorState newmark_step(const SectionOscillator& s, const OscillatorState& x, double dt, double lift, double moment,
                              const NewmarkParameters& p = {});
 

@@ -20,7 +20,8 @@ An example structural solver coupled to the wind loads of the section nodes over
 windloads client library), or in-process. The structure (config/structures/*.yaml) is either
 every section on springs of its own (heave and pitch, per unit span) or the span's modes (their
 shapes sampled at the sections, forces through the sections' influence lengths): the modes
-couple the sections. Newmark's average acceleration per degree of freedom.
+couple the sections. Newmark's average acceleration per degree of freedom, or generalized-alpha
+(Chung-Hulbert), which damps what the time step cannot resolve and stays second-order accurate.
 
 Coupling:
   explicit   one exchange per step, the loads one step late (the thesis' coupling)
@@ -32,6 +33,8 @@ Options:
   --structure FILE       the section oscillator
   --coupling MODE        explicit or implicit (default implicit)
   --tolerance X          implicit: relative change in motion (default 1e-8)
+  --integrator NAME      newmark (average acceleration, default) or generalized-alpha
+  --rho-inf X            generalized-alpha: spectral radius at high frequencies, 0..1 (default 0.9)
   --steps N              (default: the span's)
   --initial-pitch RAD    section structure: initial rotation of every section (default 0.01)
   --initial-heave M      section structure: initial vertical displacement (default 0)
@@ -72,7 +75,7 @@ private:
 int run(int argc, char** argv) {
     const cli::Args args(argc, argv, kUsage,
                          {"--span", "--structure", "--coupling", "--tolerance", "--steps", "--initial-pitch", "--initial-heave", "--initial-modes",
-                          "--out", "--timeout", "--domain", "--dds-config"},
+                          "--integrator", "--rho-inf", "--out", "--timeout", "--domain", "--dds-config"},
                          {"--in-process"});
     const auto span = config::load_span_file(args.required("--span"));
     const auto structure = config::load_structure_file(args.required("--structure"));
@@ -81,6 +84,13 @@ int run(int argc, char** argv) {
     if (mode == "explicit") settings.scheme = structure::Coupling::explicit_staggered;
     else if (mode != "implicit") throw cli::UsageError("--coupling: expected explicit or implicit");
     settings.tolerance = args.number("--tolerance", 1e-8);
+    if (args.choice("--integrator", {"newmark", "generalized-alpha"}, "newmark") == "generalized-alpha") {
+        const double rho = args.number("--rho-inf", 0.9);
+        if (!(rho >= 0.0 && rho <= 1.0)) throw cli::UsageError("--rho-inf: expected a number in [0, 1]");
+        settings.integrator = structure::NewmarkParameters::generalized_alpha(rho);
+    } else if (args.has("--rho-inf")) {
+        throw cli::UsageError("--rho-inf needs --integrator generalized-alpha");
+    }
     settings.steps = args.integer("--steps", span.steps);
     settings.time_step = span.time_step;
     if (!(settings.tolerance > 0.0) || settings.steps < 1) throw cli::UsageError("--tolerance > 0 and --steps >= 1 needed");
@@ -113,26 +123,33 @@ int run(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     std::vector<structure::StepRecord> history;
-    if (args.has("--in-process")) {
-        structure::InProcessLoads loads(params);
-        history = structure::run_coupled(model, static_angles, initial, loads, settings);
-    } else {
-        ClientOptions o;
-        o.domain = static_cast<int>(args.integer("--domain", span.domain_id));
-        o.dds_config = args.value("--dds-config");
-        o.motion_topic = span.topics.motion;
-        o.load_topic = span.topics.load;
-        o.heartbeat_topic = span.topics.heartbeat;
-        o.timeout = args.number("--timeout", 30.0);
-        NetworkLoads loads(ids, o);
-        try {
-            loads.client().wait_for_sections(o.timeout);
-            history = structure::run_coupled(model, static_angles, initial, loads, settings);
-        } catch (const ClientTimeout& e) {
-            std::fprintf(stderr, "windloads-solver: %s\n", e.what());
-            return cli::kExitPeerTimeout;
+    std::string stopped;  // why the run ended early; the steps before it are still written
+    int status = cli::kExitOk;
+    try {
+        if (args.has("--in-process")) {
+            structure::InProcessLoads loads(params);
+            structure::run_coupled(model, static_angles, initial, loads, settings, history);
+        } else {
+            ClientOptions o;
+            o.domain = static_cast<int>(args.integer("--domain", span.domain_id));
+            o.dds_config = args.value("--dds-config");
+            o.motion_topic = span.topics.motion;
+            o.load_topic = span.topics.load;
+            o.heartbeat_topic = span.topics.heartbeat;
+            o.timeout = args.number("--timeout", 30.0);
+            NetworkLoads loads(ids, o);
+            try {
+                loads.client().wait_for_sections(o.timeout);
+                structure::run_coupled(model, static_angles, initial, loads, settings, history);
+            } catch (const ClientTimeout& e) {
+                stopped = e.what();
+                status = cli::kExitPeerTimeout;
+            }
+            loads.client().finish();
         }
-        loads.client().finish();
+    } catch (const std::runtime_error& e) {  // a rejected motion (e.g. a diverging flutter), no convergence
+        stopped = e.what();
+        status = cli::kExitFailure;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -163,10 +180,14 @@ int run(int argc, char** argv) {
         mean += r.iterations;
         most = std::max(most, r.iterations);
     }
-    mean /= static_cast<double>(history.size());
+    mean /= static_cast<double>(std::max<std::size_t>(1, history.size()));
     std::printf("windloads-solver: %zu steps, %s coupling, %.2f exchanges per step (max %d), %.2f s\n", history.size(),
                 mode.c_str(), mean, most, seconds);
-    return cli::kExitOk;
+    if (!stopped.empty()) {
+        std::fprintf(stderr, "windloads-solver: stopped after %zu steps: %s%s\n", history.size(), stopped.c_str(),
+                     args.has("--out") ? " (the steps before are in --out)" : "");
+    }
+    return status;
 }
 
 }  // namespace

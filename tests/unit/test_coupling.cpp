@@ -67,6 +67,80 @@ TEST(Newmark, FreeOscillatorKeepsItsEnergyAndPeriod) {
     EXPECT_NEAR(x.h, std::cos(w * t * (1.0 - w * w * dt * dt / 12.0)), 2e-5);
 }
 
+namespace {
+// Free vibration of m u'' + k u = 0 (w = 1 rad/s) from u = 1 for `steps` steps: the final u and
+// the largest |u| over the last period.
+std::pair<double, double> free_vibration(const structure::NewmarkParameters& p, double dt, long steps) {
+    double u = 1.0, v = 0.0, a = -1.0, peak = 0.0;
+    for (long n = 0; n < steps; ++n) {
+        structure::newmark_dof(1.0, 0.0, 1.0, dt, 0.0, 0.0, u, v, a, p);
+        if (static_cast<double>(steps - n) * dt < 2.0 * 3.14159265358979323846) peak = std::max(peak, std::hypot(u, v));
+    }
+    return {u, peak};
+}
+}  // namespace
+
+TEST(Newmark, GeneralizedAlphaDampsWhatTheStepCannotResolveAndStaysSecondOrder) {
+    const auto ga = structure::NewmarkParameters::generalized_alpha(0.8);
+    // The frequencies far above 1/dt: each step multiplies the amplitude by the spectral radius,
+    // which falls towards rho_inf (0.930, 0.835, 0.808, 0.802 at w dt = 10, 100, 1000, 10^4 from
+    // the amplification matrix of the scheme); average acceleration keeps it at 1.
+    auto decay_per_step = [](const structure::NewmarkParameters& p) {
+        double u = 1.0, v = 0.0, a = -1e6;  // w = 1000 rad/s, dt = 1 s
+        double first = 0.0, last = 0.0;
+        for (int n = 0; n < 600; ++n) {
+            structure::newmark_dof(1.0, 0.0, 1e6, 1.0, 0.0, 0.0, u, v, a, p);
+            const double size = std::hypot(u, v / 1000.0);
+            if (n == 99) first = size;
+            if (n == 599) last = size;
+        }
+        return std::pow(last / first, 1.0 / 500.0);
+    };
+    EXPECT_GT(decay_per_step(ga), 0.8);
+    EXPECT_LT(decay_per_step(ga), 0.81);
+    EXPECT_NEAR(decay_per_step(structure::NewmarkParameters{}), 1.0, 1e-3);
+    // Well resolved (w dt = 0.05): almost no damping over 40 periods, unlike the high frequencies;
+    // average acceleration (rho_inf = 1) none at all.
+    const auto [u_ga, peak_ga] = free_vibration(ga, 0.05, static_cast<long>(40 * 2 * 3.14159265358979323846 / 0.05));
+    EXPECT_GT(peak_ga, 0.99);
+    EXPECT_LT(peak_ga, 1.0 + 1e-9);
+    const auto [u_aa, peak_aa] = free_vibration(structure::NewmarkParameters::generalized_alpha(1.0), 0.05, 1000);
+    EXPECT_NEAR(peak_aa, 1.0, 1e-9);
+    // Second order: halving the step quarters the error at t = 10 s.
+    const double exact = std::cos(10.0);
+    const double e1 = std::abs(free_vibration(ga, 0.1, 100).first - exact);
+    const double e2 = std::abs(free_vibration(ga, 0.05, 200).first - exact);
+    EXPECT_NEAR(e1 / e2, 4.0, 0.5);
+    (void)u_ga;
+    (void)u_aa;
+}
+
+TEST(Coupling, GeneralizedAlphaCouplingMatchesNewmarkForAResolvedResponse) {
+    // 150 m/s, dt 0.01 s (w dt ~ 0.04 for the torsion mode): the numerical damping of rho_inf =
+    // 0.9 is negligible there, so the response is Newmark's to within 1% over 30 s.
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("tsurumi");
+    p.mean_wind_speed = 150.0;
+    auto run = [&](const structure::NewmarkParameters& integrator) {
+        structure::InProcessLoads loads({p});
+        structure::CouplingSettings s;
+        s.time_step = 0.01;
+        s.steps = 3000;
+        s.integrator = integrator;
+        structure::ModalState x;
+        x.q = {0.0, 0.01};
+        return structure::run_coupled(structure::independent_sections({tsurumi_like()}), {0.0}, x, loads, s);
+    };
+    const auto newmark = run({}), ga = run(structure::NewmarkParameters::generalized_alpha(0.9));
+    double peak = 0.0, worst = 0.0;
+    for (std::size_t n = 0; n < newmark.size(); ++n) {
+        peak = std::max(peak, std::abs(newmark[n].state[0].alpha));
+        worst = std::max(worst, std::abs(ga[n].state[0].alpha - newmark[n].state[0].alpha));
+    }
+    EXPECT_LT(worst, 0.01 * peak);
+    EXPECT_GT(worst, 0.0);  // and it is another scheme
+}
+
 TEST(Coupling, ImplicitConvergesInFewIterationsWhereExplicitDrifts) {
     // 150 m/s, 94% of the flutter speed, time step 0.05 s: the explicit coupling (loads one step
     // late) adds damping that is not there; the implicit one reproduces its own fine-step answer.

@@ -5,9 +5,10 @@
 # step against the number of section processes (1, 2, 4, 8, 16, 32).  Prints a table, writes
 # DIR/bench.csv and DIR/bench.png.
 #
-# Usage: launch_scripts/bench.sh [--steps N] [--counts LIST] [--domain N] [--out DIR]
+# Usage: launch_scripts/bench.sh [--steps N] [--counts LIST] [--sections-per-process K] [--domain N] [--out DIR]
 #   --steps N      lock-step steps per run (default 5000)
 #   --counts LIST  section counts (default 1,2,4,8,16,32)
+#   --sections-per-process K   sections per windloads-section process in the scaling runs (default 1)
 #   --domain N     DDS domain id (default 70; ddsperf uses N+1)
 #   --out DIR      (default out/bench)
 set -euo pipefail
@@ -16,15 +17,17 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 source "$here/launch_scripts/lib.sh"
 steps=5000
 counts="1,2,4,8,16,32"
+per_process=1
 domain=70
 out="$here/out/bench"
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
     --counts) counts="$2"; shift 2 ;;
+    --sections-per-process) per_process="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) windloads_help 14; exit 0 ;;
+    -h|--help) windloads_help 13; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -53,13 +56,14 @@ span_of() {  # sections -> span file
   } >"$span"
   echo "$span"
 }
-run_span() {  # sections config -> "steps_per_s p50 p99 cpu_us_per_section_step cpu_us_motion_per_step cpu_us_recorder_per_step"
-  local n=$1 cfg=$2 log="$out/run_${1}_$2"
+run_span() {  # sections config [per_process] -> "steps_per_s p50 p99 cpu_us_per_section_step cpu_us_motion_per_step cpu_us_recorder_per_step"
+  local n=$1 cfg=$2 k=${3:-1} log="$out/run_${1}_$2_x${3:-1}"
   WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$(span_of "$n")" --out "$log" \
-    --dds-config "$here/config/dds/$cfg.xml" --no-plot >"$log.txt" 2>&1 || true
+    --dds-config "$here/config/dds/$cfg.xml" --no-plot --sections-per-process "$k" >"$log.txt" 2>&1 || true
   local summary cpu
   summary=$(grep '^summary' "$log.txt" || echo "")
-  cpu=$(grep -ho 'cpu_s=[0-9.]*' "$log"/logs/section_*.log 2>/dev/null | cut -d= -f2 | awk -v s="$steps" '{ t += $1; n++ } END { if (n) printf "%.1f", 1e6 * t / (n * s); else print "nan" }')
+  # One cpu_s per section process (of all the sections it serves): their sum per section and step.
+  cpu=$(grep -ho 'cpu_s=[0-9.]*' "$log"/logs/section_*.log 2>/dev/null | cut -d= -f2 | awk -v s="$steps" -v n="$n" '{ t += $1; c++ } END { if (c) printf "%.1f", 1e6 * t / (n * s); else print "nan" }')
   local motion_cpu recorder_cpu
   motion_cpu=$(sed -n 's/.* cpu_s=\([^ ]*\).*/\1/p' <<<"$summary" | awk -v s="$steps" '{ printf "%.1f", 1e6 * $1 / s }')
   recorder_cpu=$(sed -n 's/^windloads-record: cpu_s=//p' "$log/logs/record.log" 2>/dev/null | awk -v s="$steps" '{ printf "%.1f", 1e6 * $1 / s }')
@@ -96,8 +100,8 @@ for cfg in loopback shm; do
   echo "$cfg,1,$sps,$p50,$p99,$cpu,$mcpu,$rcpu,$dp50,$dp99" >>"$out/bench.csv"
   if [[ $cfg == loopback ]]; then
     for n in ${counts//,/ }; do
-      [[ $n == 1 ]] && continue
-      read -r sps p50 p99 cpu mcpu rcpu <<<"$(run_span "$n" "$cfg")"
+      [[ $n == 1 && $per_process == 1 ]] && continue
+      read -r sps p50 p99 cpu mcpu rcpu <<<"$(run_span "$n" "$cfg" "$per_process")"
       printf '%-9s %8s %10s %10s %10s %12s %12s %12s\n' "$cfg" "$n" "$sps" "$p50" "$p99" "$cpu" "$mcpu" "$rcpu"
       echo "$cfg,$n,$sps,$p50,$p99,$cpu,$mcpu,$rcpu,," >>"$out/bench.csv"
     done

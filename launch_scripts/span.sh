@@ -5,7 +5,7 @@
 #
 # Usage: launch_scripts/span.sh [--span FILE] [--out DIR] [--domain N] [--dds-config FILE]
 #                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
-#                               [--wait-for-restart] [--secure DIR]
+#                               [--wait-for-restart] [--secure DIR] [--sections-per-process K]
 #                               [--solver "ARGS"]
 #   --span FILE        span config (default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
@@ -14,6 +14,8 @@
 #   --steps N, --pacing MODE   passed to windloads-motion
 #   --wait-for-restart passed to windloads-motion: a node that dies (the recorder, the gust
 #                      generator) is waited for while you restart it with --resume
+#   --sections-per-process K   K sections in each windloads-section process (default 1):
+#                      fewer processes, less DDS overhead per step on a big span
 #   --no-plot          skip the PNG of the recorded loads
 #   --secure DIR       DDS Security with the material of launch_scripts/make_certs.sh DIR
 #                      (config/dds/secure.xml, one identity per node role)
@@ -33,6 +35,7 @@ motion_args=()
 plot=1
 solver=""
 secure=""
+per_process=1
 while (($#)); do
   case "$1" in
     --span) span="$2"; shift 2 ;;
@@ -41,10 +44,11 @@ while (($#)); do
     --dds-config) dds_config="$2"; shift 2 ;;
     --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
     --wait-for-restart) motion_args+=("$1"); shift ;;
+    --sections-per-process) per_process="$2"; shift 2 ;;
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
-    -h|--help) windloads_help 20; exit 0 ;;
+    -h|--help) windloads_help 25; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -86,10 +90,20 @@ if [[ -z "$solver" ]]; then
   record_pid=$!
   pids+=("$record_pid")
 fi
-for id in $sections; do
-  WINDLOADS_ROLE=section "$bin/windloads-section" --span "$span" --section "$id" "${domain[@]}" >"$out/logs/section_$id.log" 2>&1 &
+[[ "$per_process" =~ ^[1-9][0-9]*$ ]] || { echo "span.sh: --sections-per-process: expected a whole number >= 1" >&2; exit 2; }
+group=()
+start_sections() {  # one process for the ids in $group; log section_<first>.log
+  local list
+  list=$(IFS=,; echo "${group[*]}")
+  WINDLOADS_ROLE=section "$bin/windloads-section" --span "$span" --section "$list" "${domain[@]}" >"$out/logs/section_${group[0]}.log" 2>&1 &
   pids+=($!)
+  group=()
+}
+for id in $sections; do
+  group+=("$id")
+  ((${#group[@]} == per_process)) && start_sections
 done
+((${#group[@]})) && start_sections
 if [[ "$gust_source" == dds ]]; then
   WINDLOADS_ROLE=gust "$bin/windloads-gust" --span "$span" --quiet "${domain[@]}" >"$out/logs/gust.log" 2>&1 &
   pids+=($!)
@@ -112,7 +126,7 @@ if ((motion_status == 0)) && [[ -n "$record_pid" ]]; then
 fi
 cleanup
 [[ -n "$record_pid" ]] && cat "$out/logs/record.log"
-for id in $sections; do grep -h "windloads-section" "$out/logs/section_$id.log" 2>/dev/null || true; done
+for id in $sections; do grep -h "windloads-section $id:" "$out"/logs/section_*.log 2>/dev/null || true; done
 if ((motion_status != 0)); then
   echo "span.sh: the time master failed (exit $motion_status); see $out/logs" >&2
   exit "$motion_status"

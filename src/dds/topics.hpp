@@ -61,7 +61,7 @@ struct TopicDescriptor<windloads_Heartbeat> {
 // section's samples: N^2 deliveries per step, which caps a 32-section lock-step at ~70 steps/s on
 // two cores.  A source writes section i's samples in partition "windloads_section_<i>"; section
 // i reads its own partition and the default one (a plain writer - a test, a tool - still reaches
-// every section).
+// every section); a process serving several sections reads all of theirs.
 std::string section_partition(int section_id);
 template <typename T>
 Qos section_writer_qos(int section_id) {
@@ -71,12 +71,19 @@ Qos section_writer_qos(int section_id) {
     return q;
 }
 template <typename T>
-Qos section_reader_qos(int section_id) {
+Qos sections_reader_qos(const std::vector<int>& section_ids) {
     Qos q = TopicDescriptor<T>::qos();
-    const std::string p = section_partition(section_id);
-    const char* names[] = {p.c_str(), ""};
-    dds_qset_partition(q.get(), 2, names);
+    std::vector<std::string> p;
+    for (int id : section_ids) p.push_back(section_partition(id));
+    std::vector<const char*> names;
+    for (const auto& name : p) names.push_back(name.c_str());
+    names.push_back("");
+    dds_qset_partition(q.get(), static_cast<uint32_t>(names.size()), names.data());
     return q;
+}
+template <typename T>
+Qos section_reader_qos(int section_id) {
+    return sections_reader_qos<T>({section_id});
 }
 
 // A reader of every section's samples (the gust node follows the motion's time this way).

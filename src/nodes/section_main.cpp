@@ -1,9 +1,13 @@
-// windloads-section: the wind loads of one deck section, served over DDS (see --help).
+// windloads-section: the wind loads of one deck section (or several), served over DDS (see --help).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "aero/state_codec.hpp"
 #include "nodes/node_support.hpp"
@@ -15,10 +19,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kUsage = R"(Usage: windloads-section --span FILE --section ID [options]
+const char* kUsage = R"(Usage: windloads-section --span FILE --section ID[,ID...] [options]
 
-One deck section of a span: subscribes to the Motion topic (and to the Gust topic when the span's
-gust source is 'dds'), computes the section's wind loads with the indicial model for each motion
+One deck section of a span (or several, each as it would be alone): subscribes to the Motion
+topic (and to the Gust topic when the span's gust source is 'dds'), computes the section's wind loads with the indicial model for each motion
 step, and publishes them on the Load topic. Every motion step is committed: the state advances
 once per step. A gust sample is paired with a motion by interpolating the buffered, time-stamped
 gust samples at the motion's time; with no gust source the gust is zero. A motion whose gust has
@@ -42,10 +46,12 @@ Heartbeat topic. Exits when the motion source reports it has finished, or on SIG
 
 Options:
   --span FILE         span configuration (config/spans/*.yaml)
-  --section ID        this node's section id in the span
+  --section ID[,ID..] the section(s) of the span this process serves (one process for several
+                      sections saves the per-process cost of DDS on a big span)
   --domain N          DDS domain id (default: the span's dds.domain_id)
   --dds-config FILE   Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
-  --checkpoint FILE   where to keep the committed state
+  --checkpoint FILE   where to keep the committed state ({id} in FILE: the section's id; needed
+                      with several sections)
   --checkpoint-every N  committed steps between checkpoints (default 1)
   --resume            start from the checkpoint FILE if it exists
   --rt-priority N     SCHED_FIFO at priority N when permitted
@@ -56,70 +62,112 @@ Options:
 Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config or checkpoint.
 )";
 
+// One section this process serves: its model and service (commits, trials, counters), its
+// checkpoint, its buffered gust, its Motion reader and the motions waiting for their gust.
+struct HostedSection {
+    HostedSection(const config::SpanConfig& span, const config::SectionConfig& c, std::string checkpoint)
+        : config(c), model(config::section_parameters(span, c)), service(model, c.influence_length), checkpoint_file(std::move(checkpoint)) {}
+    const config::SectionConfig& config;
+    const aero::SectionModel model;
+    nodes::SectionService service;
+    std::string checkpoint_file;
+    long long checkpointed = -1;
+    wind::GustBuffer gusts;
+    std::unique_ptr<dds::Reader<windloads_Motion>> motion_reader;
+    std::unique_ptr<dds::ReadCondition> motion_ready;
+    // A writer of its own, as a section alone would have: a source and a recorder count the
+    // matched Load writers to know that every section is there.
+    std::unique_ptr<dds::Writer<windloads_Load>> load_writer;
+    std::deque<windloads_Motion> pending;
+    double front_since = 0.0;  // when the first pending motion began to wait
+};
+
+// --checkpoint FILE for one section, FILE with {id} replaced for several.
+std::string checkpoint_of(const std::string& pattern, int id, bool several) {
+    if (pattern.empty()) return pattern;
+    const auto at = pattern.find("{id}");
+    if (at == std::string::npos) {
+        if (several) throw nodes::UsageError("--checkpoint: with several sections the file name needs {id}");
+        return pattern;
+    }
+    std::string file = pattern;
+    file.replace(at, 4, std::to_string(id));
+    return file;
+}
+
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;  // before any thread starts
     const nodes::Args args(argc, argv, kUsage,
                            {"--span", "--section", "--domain", "--dds-config", "--checkpoint", "--checkpoint-every", "--rt-priority", "--cpu"},
                            {"--resume", "--mlock"});
     const auto span = nodes::load_span(args);
-    const long id = args.integer("--section", -1);
-    const config::SectionConfig* section = span.section(static_cast<int>(id));
     if (!args.has("--section")) throw nodes::UsageError("missing --section (see --help)");
-    if (!section) throw config::ConfigError(span.file + ": no section with id " + std::to_string(id));
-    const aero::SectionModel model(config::section_parameters(span, *section));
-    nodes::SectionService service(model, section->influence_length);
-    const std::string checkpoint_file = args.value("--checkpoint");
+    std::vector<int> ids;
+    for (const auto& item : args.list("--section", {})) {
+        char* end = nullptr;
+        const long id = std::strtol(item.c_str(), &end, 10);
+        if (end == item.c_str() || *end != '\0') throw nodes::UsageError("--section: expected section ids, got '" + item + "'");
+        if (!span.section(static_cast<int>(id))) throw config::ConfigError(span.file + ": no section with id " + item);
+        if (std::find(ids.begin(), ids.end(), id) != ids.end()) throw nodes::UsageError("--section: " + item + " given twice");
+        ids.push_back(static_cast<int>(id));
+    }
     const long checkpoint_every = args.integer("--checkpoint-every", 1);
     if (checkpoint_every < 1) throw nodes::UsageError("--checkpoint-every: expected >= 1");
-    if (args.has("--resume")) {
-        if (checkpoint_file.empty()) throw nodes::UsageError("--resume needs --checkpoint FILE");
-        if (fs::exists(checkpoint_file)) {
+    if (args.has("--resume") && !args.has("--checkpoint")) throw nodes::UsageError("--resume needs --checkpoint FILE");
+    std::vector<std::unique_ptr<HostedSection>> hosted;
+    for (int id : ids) {
+        hosted.push_back(std::make_unique<HostedSection>(span, *span.section(id), checkpoint_of(args.value("--checkpoint"), id, ids.size() > 1)));
+        auto& h = *hosted.back();
+        if (args.has("--resume") && fs::exists(h.checkpoint_file)) {
             try {
-                service.restore(nodes::read_file(checkpoint_file));
+                h.service.restore(nodes::read_file(h.checkpoint_file));
             } catch (const aero::CheckpointError& e) {
-                throw config::ConfigError(checkpoint_file + ": " + e.what());
+                throw config::ConfigError(h.checkpoint_file + ": " + e.what());
             }
-            std::fprintf(stderr, "windloads-section %d: resumed from %s at committed step %lld\n", section->id,
-                         checkpoint_file.c_str(), service.last_committed_step());
+            std::fprintf(stderr, "windloads-section %d: resumed from %s at committed step %lld\n", id, h.checkpoint_file.c_str(),
+                         h.service.last_committed_step());
         }
+        h.checkpointed = h.service.last_committed_step();
     }
-    long long checkpointed = service.last_committed_step();
-    auto save = [&](bool force) {
-        if (checkpoint_file.empty() || service.last_committed_step() == checkpointed) return;
-        if (!force && service.last_committed_step() - checkpointed < checkpoint_every) return;
-        nodes::write_file_atomically(checkpoint_file, service.checkpoint());
-        checkpointed = service.last_committed_step();
+    auto save = [&](HostedSection& h, bool force) {
+        const long long committed = h.service.last_committed_step();
+        if (h.checkpoint_file.empty() || committed == h.checkpointed) return;
+        if (!force && committed - h.checkpointed < checkpoint_every) return;
+        nodes::write_file_atomically(h.checkpoint_file, h.service.checkpoint());
+        h.checkpointed = committed;
     };
 
     nodes::configure_realtime("windloads-section", static_cast<int>(args.integer("--rt-priority", 0)),
                               static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion(),
-                                                      dds::section_reader_qos<windloads_Motion>(section->id));
-    const dds::Writer<windloads_Load> load_writer(node.participant, node.load(), dds::load_writer_qos());
-    const dds::ReadCondition motion_ready(motion_reader);
-    node.waitset.attach(motion_ready, 2);
+    std::intptr_t attach_id = 2;
+    for (auto& h : hosted) {
+        h->load_writer = std::make_unique<dds::Writer<windloads_Load>>(node.participant, node.load(), dds::load_writer_qos());
+        h->motion_reader = std::make_unique<dds::Reader<windloads_Motion>>(node.participant, node.motion(),
+                                                                           dds::section_reader_qos<windloads_Motion>(h->config.id));
+        h->motion_ready = std::make_unique<dds::ReadCondition>(*h->motion_reader);
+        node.waitset.attach(*h->motion_ready, attach_id++);
+    }
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
     std::unique_ptr<dds::ReadCondition> gust_ready;
     if (span.gust_from_dds) {
-        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust(),
-                                                                    dds::section_reader_qos<windloads_Gust>(section->id));
+        gust_reader = std::make_unique<dds::Reader<windloads_Gust>>(node.participant, node.gust(), dds::sections_reader_qos<windloads_Gust>(ids));
         gust_ready = std::make_unique<dds::ReadCondition>(*gust_reader);
-        node.waitset.attach(*gust_ready, 3);
+        node.waitset.attach(*gust_ready, attach_id++);
     }
     const auto& waitset = node.waitset;
     const auto& hb_writer = node.heartbeat_writer;
     const auto& hb_reader = node.heartbeat_reader;
 
-    wind::GustBuffer gusts;
     std::vector<windloads_Gust> gust_batch;
     auto drain_gusts = [&] {
         if (!gust_reader) return;
         gust_batch.clear();
         gust_reader->take(gust_batch);
         for (const auto& g : gust_batch) {
-            if (g.section_id == section->id && std::isfinite(g.time) && std::isfinite(g.u) && std::isfinite(g.w)) {
-                gusts.add({g.time, g.u, g.w});
+            if (!std::isfinite(g.time) || !std::isfinite(g.u) || !std::isfinite(g.w)) continue;
+            for (auto& h : hosted) {
+                if (h->config.id == g.section_id) h->gusts.add({g.time, g.u, g.w});
             }
         }
     };
@@ -127,79 +175,98 @@ int run(int argc, char** argv) {
     nodes::MotionSourceWatch source;
     double next_heartbeat = 0.0;
     std::vector<windloads_Motion> motions;
-    auto& hb = service.counters();
-    hb = nodes::heartbeat(windloads_NODE_SECTION, section->id, windloads_NODE_RUNNING);
+    for (auto& h : hosted) h->service.counters() = nodes::heartbeat(windloads_NODE_SECTION, h->config.id, windloads_NODE_RUNNING);
 
-    // Motions in arrival order.  One that needs a gust waits for the sample covering its time
-    // (the generator may be late, or restarting): the load is never computed with a made-up gust
-    // unless the span's gust.timeout_s says so, and then it is flagged.  New motions are taken
-    // only when none waits; meanwhile the Motion reader keeps the newest 256 (older ones become a
-    // flagged step gap).
-    std::deque<windloads_Motion> pending;
-    double front_since = 0.0;  // when the first pending motion began to wait
+    // Motions in arrival order, per section.  One that needs a gust waits for the sample covering
+    // its time (the generator may be late, or restarting): the load is never computed with a
+    // made-up gust unless the span's gust.timeout_s says so, and then it is flagged.  New motions
+    // are taken only when none waits; meanwhile the Motion reader keeps the newest 256 (older
+    // ones become a flagged step gap).
     auto needs_gust = [&](const windloads_Motion& m) { return gust_reader && m.iteration >= 0 && std::isfinite(m.time); };
-    auto handle_pending = [&] {
-        while (!pending.empty()) {
-            const windloads_Motion& m = pending.front();
+    auto handle_pending = [&](HostedSection& h) {
+        while (!h.pending.empty()) {
+            const windloads_Motion& m = h.pending.front();
             std::uint32_t extra = 0;
             double u = 0.0, w = 0.0;
             if (needs_gust(m)) {  // a commit reuses its trial's gust, a rollback needs none
-                if (gusts.covers(m.time)) {
-                    const auto g = gusts.at(m.time);
+                if (h.gusts.covers(m.time)) {
+                    const auto g = h.gusts.at(m.time);
                     u = g.u;
                     w = g.w;
-                } else if (span.gust_timeout && nodes::now_seconds() - front_since >= *span.gust_timeout) {
+                } else if (span.gust_timeout && nodes::now_seconds() - h.front_since >= *span.gust_timeout) {
                     extra |= windloads_LOAD_GUST_UNAVAILABLE;
                 } else {
                     return;
                 }
             }
-            if (const auto load = service.handle(m, u, w, extra)) {
-                save(false);  // the committed state is on disk before its load goes out
-                load_writer.write(*load);
+            if (const auto load = h.service.handle(m, u, w, extra)) {
+                save(h, false);  // the committed state is on disk before its load goes out
+                h.load_writer->write(*load);
             }
-            pending.pop_front();
-            front_since = nodes::now_seconds();
+            h.pending.pop_front();
+            h.front_since = nodes::now_seconds();
         }
+    };
+    auto all_done = [&] {
+        for (const auto& h : hosted) {
+            if (h->service.last_committed_step() < source.last_step()) return false;
+        }
+        return true;
     };
 
     while (!signal.requested()) {
         const double now = nodes::now_seconds();
         if (now >= next_heartbeat) {
-            hb.last_step = service.last_committed_step();
-            hb_writer.write(hb);
+            for (auto& h : hosted) {
+                auto& hb = h->service.counters();
+                hb.last_step = h->service.last_committed_step();
+                hb_writer.write(hb);
+            }
             next_heartbeat = now + 1.0;
         }
         double wait_s = 0.25;
-        if (!pending.empty() && span.gust_timeout) wait_s = std::clamp(front_since + *span.gust_timeout - now, 0.001, wait_s);
+        for (const auto& h : hosted) {
+            if (!h->pending.empty() && span.gust_timeout) wait_s = std::clamp(h->front_since + *span.gust_timeout - now, 0.001, wait_s);
+        }
         waitset.wait(static_cast<dds_duration_t>(wait_s * 1e9));
         drain_gusts();
-        if (pending.empty()) {
-            motions.clear();
-            motion_reader.take(motions);
-            for (const auto& m : motions) {
-                if (m.section_id == section->id) pending.push_back(m);
-                else if (!span.section(m.section_id)) ++hb.unknown_section;
+        for (std::size_t k = 0; k < hosted.size(); ++k) {
+            auto& h = *hosted[k];
+            if (h.pending.empty()) {
+                motions.clear();
+                h.motion_reader->take(motions);
+                for (const auto& m : motions) {
+                    if (m.section_id == h.config.id) h.pending.push_back(m);
+                    else if (k == 0 && !span.section(m.section_id)) ++h.service.counters().unknown_section;  // counted once
+                }
+                h.front_since = nodes::now_seconds();
             }
-            front_since = nodes::now_seconds();
+            handle_pending(h);
         }
-        handle_pending();
         source.take(hb_reader);
-        if (source.done(service.last_committed_step() >= source.last_step())) break;
+        if (source.done(all_done())) break;
     }
-    save(true);
-    hb.state = windloads_NODE_FINISHED;
-    hb.last_step = service.last_committed_step();
-    hb_writer.write(hb);
-    std::fprintf(stderr, "windloads-section %d: %lld samples, cpu_s=%.3f\n", section->id,
-                 static_cast<long long>(hb.samples_received), nodes::process_cpu_seconds());
-    if (hb.rejected_duplicate || hb.rejected_out_of_order || hb.non_finite_inputs || hb.step_gaps || hb.unknown_section) {
-        std::fprintf(stderr,
-                     "windloads-section %d: %lld duplicate, %lld out-of-order, %lld non-finite, %lld gaps, %lld unknown-section samples\n",
-                     section->id, static_cast<long long>(hb.rejected_duplicate),
-                     static_cast<long long>(hb.rejected_out_of_order), static_cast<long long>(hb.non_finite_inputs),
-                     static_cast<long long>(hb.step_gaps), static_cast<long long>(hb.unknown_section));
+    for (auto& h : hosted) {
+        save(*h, true);
+        auto& hb = h->service.counters();
+        hb.state = windloads_NODE_FINISHED;
+        hb.last_step = h->service.last_committed_step();
+        hb_writer.write(hb);
+        if (hosted.size() == 1) {
+            std::fprintf(stderr, "windloads-section %d: %lld samples, cpu_s=%.3f\n", h->config.id,
+                         static_cast<long long>(hb.samples_received), nodes::process_cpu_seconds());
+        } else {
+            std::fprintf(stderr, "windloads-section %d: %lld samples\n", h->config.id, static_cast<long long>(hb.samples_received));
+        }
+        if (hb.rejected_duplicate || hb.rejected_out_of_order || hb.non_finite_inputs || hb.step_gaps || hb.unknown_section) {
+            std::fprintf(stderr,
+                         "windloads-section %d: %lld duplicate, %lld out-of-order, %lld non-finite, %lld gaps, %lld unknown-section samples\n",
+                         h->config.id, static_cast<long long>(hb.rejected_duplicate),
+                         static_cast<long long>(hb.rejected_out_of_order), static_cast<long long>(hb.non_finite_inputs),
+                         static_cast<long long>(hb.step_gaps), static_cast<long long>(hb.unknown_section));
+        }
     }
+    if (hosted.size() > 1) std::fprintf(stderr, "windloads-section %s: cpu_s=%.3f\n", args.value("--section").c_str(), nodes::process_cpu_seconds());
     return nodes::kExitOk;
 }
 

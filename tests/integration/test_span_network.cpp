@@ -26,6 +26,26 @@ TEST(SpanNetwork, FourSectionLockStepRecordsEveryStepEqualToTheOfflineModel) {
     expect_matches_offline_model(f, steps);
 }
 
+TEST(SpanNetwork, SeveralSectionsPerProcessAreEachAsTheyWouldBeAlone) {
+    // Two processes serving sections {1, 3} and {2, 4} (with checkpoints, {id} in the name).
+    const long steps = 2000;
+    SpanFixture f("grouped", 43, steps, 4);
+    Process recorder(f.node("windloads-record", {"--out", (f.dir / "rec").string()}), f.log("record"));
+    const std::string checkpoint = (f.dir / "section_{id}.ckpt").string();
+    Process a(f.node("windloads-section", {"--section", "1,3", "--checkpoint", checkpoint}), f.log("sections_1_3"));
+    Process b(f.node("windloads-section", {"--section", "2,4", "--checkpoint", checkpoint}), f.log("sections_2_4"));
+    Process motion(f.node("windloads-motion", {"--wait-recorder", "--quiet"}), f.log("motion"));
+    ASSERT_TRUE(Process::exited_with(motion.wait(240), 0)) << motion.log();
+    ASSERT_TRUE(Process::exited_with(recorder.wait(60), 0)) << recorder.log();
+    for (auto* p : {&a, &b}) EXPECT_TRUE(Process::exited_with(p->wait(60), 0)) << p->log();
+    expect_matches_offline_model(f, steps);
+    for (int id = 1; id <= 4; ++id) EXPECT_TRUE(fs::exists(f.dir / ("section_" + std::to_string(id) + ".ckpt"))) << id;
+    // A checkpoint pattern without {id} for several sections is refused.
+    Process bad(f.node("windloads-section", {"--section", "1,2", "--checkpoint", (f.dir / "one.ckpt").string()}), f.log("bad"));
+    EXPECT_TRUE(Process::exited_with(bad.wait(30), 2)) << bad.log();
+    EXPECT_NE(bad.log().find("{id}"), std::string::npos) << bad.log();
+}
+
 TEST(SpanNetwork, BadSampleIsFlaggedAndLeavesTheStateClean) {
     const long steps = 1000;
     SpanFixture f("badsample", 22, steps, 2);

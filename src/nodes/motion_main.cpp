@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "nodes/node_support.hpp"
+#include "tools/latency_histogram.hpp"
 
 using namespace windloads;
 
@@ -189,8 +190,16 @@ int run(int argc, char** argv) {
 
     hb.state = windloads_NODE_RUNNING;
     hb_writer.write(hb);
-    std::vector<double> round_trips;
-    round_trips.reserve(static_cast<std::size_t>(steps));
+    // Round trips: percentiles in fixed memory (a run may last 10^8 steps); every one only when
+    // --latency-csv asks for them.
+    tools::LatencyHistogram round_trips;
+    const bool keep_round_trips = args.has("--latency-csv");
+    std::vector<std::pair<long, double>> every_round_trip;
+    if (keep_round_trips) every_round_trip.reserve(static_cast<std::size_t>(steps));
+    auto record_round_trip = [&](long step, double seconds) {
+        round_trips.add(seconds);
+        if (keep_round_trips) every_round_trip.emplace_back(step, seconds);
+    };
     std::vector<windloads_Load> loads;
     std::set<int> answered;
     long long invalid_loads = 0, late_or_missing = 0, received = 0;
@@ -368,7 +377,7 @@ int run(int argc, char** argv) {
             if (signal.requested()) break;
             if (!why.empty()) return stop_failed(n, why + "; no load from section(s) " + missing_sections(answered));
             restarted.clear();  // every section has answered
-            round_trips.push_back(nodes::now_seconds() - sent);
+            record_round_trip(n, nodes::now_seconds() - sent);
         }
         beat_if_due();
         const double now = nodes::now_seconds();
@@ -391,7 +400,7 @@ int run(int argc, char** argv) {
         late_or_missing = expected - ticks.on_time - ticks.late;
         for (long k = 0; k < n; ++k) {
             const double l = ticks.latency[static_cast<std::size_t>(k)];
-            if (!std::isnan(l)) round_trips.push_back(l);
+            if (!std::isnan(l)) record_round_trip(k, l);
         }
     }
     // A recorded run ends once the recorder has every step: until then the sections keep what a
@@ -414,7 +423,7 @@ int run(int argc, char** argv) {
         std::ofstream out(args.value("--latency-csv"));
         out << "step,round_trip_s\n";
         out.precision(9);
-        for (std::size_t i = 0; i < round_trips.size(); ++i) out << i << ',' << round_trips[i] << '\n';
+        for (const auto& [step, rtt] : every_round_trip) out << step << ',' << rtt << '\n';
     }
     std::printf("windloads-motion: %ld steps of %zu sections in %.2f s (%.0f steps/s), %s pacing\n", n, n_sections,
                 seconds, static_cast<double>(n) / seconds, pacing == config::Pacing::lock_step ? "lock-step" : "fixed-rate");
@@ -426,9 +435,9 @@ int run(int argc, char** argv) {
                       "realtime rate_hz=%.1f ticks=%ld sections=%zu loads_sent=%lld on_time=%lld late=%lld missing=%lld "
                       "missed_ticks=%lld p50_us=%.1f p90_us=%.1f p99_us=%.1f p999_us=%.1f max_us=%.1f\n",
                       rate, n, n_sections, static_cast<long long>(n) * static_cast<long long>(n_sections), ticks.on_time,
-                      ticks.late, late_or_missing, static_cast<long long>(hb.missed_ticks), 1e6 * nodes::percentile(round_trips, 50),
-                      1e6 * nodes::percentile(round_trips, 90), 1e6 * nodes::percentile(round_trips, 99),
-                      1e6 * nodes::percentile(round_trips, 99.9), 1e6 * nodes::percentile(round_trips, 100));
+                      ticks.late, late_or_missing, static_cast<long long>(hb.missed_ticks), 1e6 * round_trips.percentile(50),
+                      1e6 * round_trips.percentile(90), 1e6 * round_trips.percentile(99),
+                      1e6 * round_trips.percentile(99.9), 1e6 * round_trips.percentile(100));
         std::fputs(report, stdout);
         if (args.has("--latency-report")) {
             std::ofstream out(args.value("--latency-report"));
@@ -439,9 +448,9 @@ int run(int argc, char** argv) {
     }
     std::printf("summary steps=%ld sections=%zu seconds=%.3f steps_per_s=%.1f rtt_p50_us=%.1f rtt_p90_us=%.1f "
                 "rtt_p99_us=%.1f rtt_max_us=%.1f cpu_s=%.3f\n",
-                n, n_sections, seconds, static_cast<double>(n) / seconds, 1e6 * nodes::percentile(round_trips, 50),
-                1e6 * nodes::percentile(round_trips, 90), 1e6 * nodes::percentile(round_trips, 99),
-                1e6 * nodes::percentile(round_trips, 100), nodes::process_cpu_seconds());
+                n, n_sections, seconds, static_cast<double>(n) / seconds, 1e6 * round_trips.percentile(50),
+                1e6 * round_trips.percentile(90), 1e6 * round_trips.percentile(99),
+                1e6 * round_trips.percentile(100), nodes::process_cpu_seconds());
     // Give the last heartbeat time to reach the others (reliable, but the process is about to go).
     nodes::wait_until(waitset, signal, 0.3, [] { return false; });
     return nodes::kExitOk;

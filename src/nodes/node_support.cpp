@@ -184,11 +184,4 @@ bool wait_until(const dds::WaitSet& waitset, const dds::ShutdownSignal& signal, 
     }
 }
 
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return std::nan("");
-    std::sort(values.begin(), values.end());
-    const auto rank = static_cast<std::size_t>(std::ceil(p / 100.0 * static_cast<double>(values.size())));
-    return values[std::min(values.size() - 1, rank == 0 ? 0 : rank - 1)];
-}
-
 }  // namespace windloads::nodes

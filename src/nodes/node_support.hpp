@@ -101,7 +101,5 @@ double now_seconds();
 bool wait_until(const dds::WaitSet& waitset, const dds::ShutdownSignal& signal, double timeout_seconds,
                 const std::function<bool()>& ready);
 
-// Percentile (0..100) of unsorted values, nearest rank.
-double percentile(std::vector<double> values, double p);
 
 }  // namespace windloads::nodes

@@ -214,6 +214,31 @@ TEST(SpanNetwork, GustNodeDrivesBuffetingEqualToTheInProcessModel) {
     }
 }
 
+TEST(SpanNetwork, RealTimeGustNodeFeedsAFixedRateSpan) {
+    // The generator paced by the wall clock (--real-time), the motion by a fixed rate equal to
+    // real time (100 Hz, 0.01 s steps): every load has its gust, equal to the in-process model.
+    SpanFixture f("gust_realtime", 44, 400, 2);
+    add_dds_gust(f);
+    {
+        std::string text = test_support::read_text(f.span_file.string());
+        text.replace(text.find("pacing: lock_step"), 17, "pacing: fixed_rate, rate_hz: 100");
+        std::ofstream(f.span_file) << text;
+    }
+    auto span = start_span(f, 2);
+    Process gust(f.node("windloads-gust", {"--real-time", "--quiet"}), f.log("gust"));
+    ASSERT_TRUE(Process::exited_with(span.motion->wait(240), 0)) << span.motion->log();
+    EXPECT_NE(span.motion->log().find(" missing=0 "), std::string::npos) << span.motion->log();
+    ASSERT_TRUE(Process::exited_with(span.recorder->wait(60), 0)) << span.recorder->log();
+    EXPECT_TRUE(Process::exited_with(gust.wait(60), 0)) << gust.log();
+    const auto cfg = config::load_span_file(f.span_file.string());
+    for (const auto& s : cfg.sections) {
+        const auto rows = read_section(f.dir / "rec", s.id);
+        ASSERT_EQ(tools::valid_loads(rows).size(), 400u) << "section " << s.id;
+        for (const auto& r : rows) ASSERT_EQ(r.status & 512u, 0u) << "gust unavailable at step " << r.step;
+        EXPECT_LE(gust_replay_difference(cfg, s, rows), 1e-12) << "section " << s.id;
+    }
+}
+
 TEST(SpanNetwork, GustCsvIsReproducibleAndResumes) {
     SpanFixture f("gustcsv", 32, 10, 2);
     std::ofstream(f.dir / "wind.yaml") << "name: w\nspectrum: kaimal\ntime_step: 0.05\nseed: 5\nduration: 60\n"

@@ -193,6 +193,8 @@ int run(int argc, char** argv) {
                     const auto g = h.gusts.at(m.time);
                     u = g.u;
                     w = g.w;
+                    // Kept back as far as a rollback can go.
+                    h.gusts.forget_before(m.time - static_cast<double>(nodes::SectionService::kRollbackSteps) * span.time_step);
                 } else if (span.gust_timeout && nodes::now_seconds() - h.front_since >= *span.gust_timeout) {
                     extra |= windloads_LOAD_GUST_UNAVAILABLE;
                 } else {

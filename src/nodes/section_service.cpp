@@ -11,7 +11,6 @@
 namespace windloads::nodes {
 
 namespace {
-constexpr std::size_t kRollbackDepth = 256;
 }
 
 SectionService::SectionService(const aero::SectionModel& model, double influence_length)
@@ -19,7 +18,7 @@ SectionService::SectionService(const aero::SectionModel& model, double influence
       influence_length_(influence_length),
       fingerprint_(aero::state_fingerprint(model.parameters())),
       state_(model.initial_state()),
-      committed_(kRollbackDepth) {
+      committed_(kRollbackSteps) {
     remember_commit();
 }
 

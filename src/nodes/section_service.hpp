@@ -26,6 +26,7 @@ namespace windloads::nodes {
 
 class SectionService {
 public:
+    static constexpr std::size_t kRollbackSteps = 256;  // committed states kept for rollbacks
     SectionService(const aero::SectionModel& model, double influence_length);
 
     // The load to publish for the sample, or nothing (a rejected duplicate trial or an out-of-order step).

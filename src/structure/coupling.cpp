@@ -6,7 +6,7 @@
 
 namespace windloads::structure {
 
-InProcessLoads::InProcessLoads(std::vector<aero::SectionParameters> sections) {
+InProcessLoads::InProcessLoads(std::vector<aero::SectionParameters> sections, GustAt gust) : gust_(std::move(gust)) {
     for (auto& p : sections) {
         models_.emplace_back(std::move(p));
         states_.push_back(models_.back().initial_state());
@@ -18,7 +18,9 @@ std::vector<SectionForce> InProcessLoads::exchange(long long, int iteration, dou
                                                    const std::vector<SectionKinematics>& motion) {
     std::vector<SectionForce> out;
     for (std::size_t i = 0; i < models_.size(); ++i) {
-        const aero::SectionInput in{time, motion[i].h, motion[i].hdot, motion[i].alpha, motion[i].alphadot, 0.0, 0.0};
+        double u = 0.0, w = 0.0;
+        if (gust_) gust_(i, time, u, w);
+        const aero::SectionInput in{time, motion[i].h, motion[i].hdot, motion[i].alpha, motion[i].alphadot, u, w};
         const auto l = iteration == 0 ? models_[i].step(states_[i], in) : models_[i].trial(states_[i], in);
         if (!l.valid()) throw std::runtime_error("section " + std::to_string(i) + ": the model rejected the motion");
         if (iteration > 0) last_trial_[i] = in;

@@ -10,6 +10,7 @@
 //            the step is committed (the sections advance with the last trial).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -36,10 +37,14 @@ public:
     virtual void commit(long long step) = 0;
 };
 
-// The section models themselves, in this process: trial = step on a copy, commit = step.
+// The gust (u, w) [m/s] at section i at time t, for buffeting in-process.
+using GustAt = std::function<void(std::size_t section, double t, double& u, double& w)>;
+
+// The section models themselves, in this process: trial = step on a copy, commit = step; the
+// gust from `gust` (none: zero), asked once per trial or explicit step, as a section node does.
 class InProcessLoads : public LoadProvider {
 public:
-    explicit InProcessLoads(std::vector<aero::SectionParameters> sections);
+    explicit InProcessLoads(std::vector<aero::SectionParameters> sections, GustAt gust = nullptr);
     std::vector<SectionForce> exchange(long long step, int iteration, double time,
                                        const std::vector<SectionKinematics>& motion) override;
     void commit(long long step) override;
@@ -48,6 +53,7 @@ private:
     std::vector<aero::SectionModel> models_;
     std::vector<aero::SectionState> states_;
     std::vector<aero::SectionInput> last_trial_;
+    GustAt gust_;
 };
 
 enum class Coupling { explicit_staggered, implicit_aitken };

@@ -3,11 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 
 #include "cli/args.hpp"
 #include "config/span.hpp"
 #include "config/structure.hpp"
+#include "config/wind.hpp"
 #include "structure/coupling.hpp"
+#include "wind/field_gusts.hpp"
 #include "windloads/client.hpp"
 
 using namespace windloads;
@@ -17,7 +20,8 @@ namespace {
 const char* kUsage = R"(Usage: windloads-solver --span FILE --structure FILE [options]
 
 An example structural solver coupled to the wind loads of the section nodes over DDS (the
-windloads client library), or in-process. The structure (config/structures/*.yaml) is either
+windloads client library), or in-process (with the span's gust field computed here when its gust
+source is dds, as the gust node would stream it). The structure (config/structures/*.yaml) is either
 every section on springs of its own (heave and pitch, per unit span) or the span's modes (their
 shapes sampled at the sections, forces through the sections' influence lengths): the modes
 couple the sections. Newmark's average acceleration per degree of freedom, or generalized-alpha
@@ -127,7 +131,19 @@ int run(int argc, char** argv) {
     int status = cli::kExitOk;
     try {
         if (args.has("--in-process")) {
-            structure::InProcessLoads loads(params);
+            // A span with a gust source gets the same field the gust node would stream.
+            std::unique_ptr<wind::FieldGusts> field;
+            structure::GustAt gust;
+            if (span.gust_from_dds) {
+                const auto wind = config::load_wind_file(span.wind_file);
+                field = std::make_unique<wind::FieldGusts>(wind::TurbulenceField(wind.field, config::field_points(span)));
+                gust = [&field](std::size_t i, double t, double& u, double& w) {
+                    const auto g = field->at(i, t);
+                    u = g.u;
+                    w = g.w;
+                };
+            }
+            structure::InProcessLoads loads(params, gust);
             structure::run_coupled(model, static_angles, initial, loads, settings, history);
         } else {
             ClientOptions o;

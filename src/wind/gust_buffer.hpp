@@ -1,8 +1,12 @@
 // Time-stamped gust samples of one section, oldest first, and the gust at a motion's time by
-// linear interpolation (exact at a sample's own time).  The gust generator runs ahead, so its
-// samples wait here until a motion step needs them.
+// linear interpolation between the samples around it (exactly a sample at that sample's time).
+// The gust generator runs ahead, so its samples wait here until a motion step needs them; the
+// older ones stay until forget_before() (a rolled-back step needs its gust again).  The result
+// depends only on the two samples around t, never on how many came after them: a section node
+// and an in-process replay of it give the same bits however far ahead the generator ran.
 #pragma once
 
+#include <algorithm>
 #include <deque>
 
 namespace windloads::wind {
@@ -19,14 +23,18 @@ public:
         samples_.push_back(g);
     }
     bool covers(double t) const { return !samples_.empty() && samples_.front().time <= t && samples_.back().time >= t; }
-    // The gust at t (covers(t) must hold); drops the samples older than the pair around t.
-    GustSample at(double t) {
-        while (samples_.size() > 2 && samples_[1].time <= t) samples_.pop_front();
-        const auto& a = samples_[0];
-        if (samples_.size() == 1 || t <= a.time) return a;
-        const auto& b = samples_[1];
-        const double f = (t - a.time) / (b.time - a.time);
-        return {t, a.u + f * (b.u - a.u), a.w + f * (b.w - a.w)};
+    // The gust at t (covers(t) must hold).
+    GustSample at(double t) const {
+        const auto b = std::lower_bound(samples_.begin(), samples_.end(), t,
+                                        [](const GustSample& s, double time) { return s.time < time; });
+        if (b->time == t || b == samples_.begin()) return *b;
+        const auto& a = *(b - 1);
+        const double f = (t - a.time) / (b->time - a.time);
+        return {t, a.u + f * (b->u - a.u), a.w + f * (b->w - a.w)};
+    }
+    // Drops the samples no time >= t needs.
+    void forget_before(double t) {
+        while (samples_.size() > 1 && samples_[1].time <= t) samples_.pop_front();
     }
 
 private:

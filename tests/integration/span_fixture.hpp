@@ -16,8 +16,7 @@
 #include "config/wind.hpp"
 #include "process.hpp"
 #include "tools/span_records.hpp"
-#include "wind/gust_buffer.hpp"
-#include "wind/turbulence_field.hpp"
+#include "wind/field_gusts.hpp"
 
 namespace windloads::test_support {
 
@@ -125,18 +124,10 @@ inline void add_dds_gust(const SpanFixture& f) {
 inline double gust_replay_difference(const config::SpanConfig& cfg, const config::SectionConfig& s,
                                      const std::vector<tools::RecordedLoad>& rows) {
     const auto wind = config::load_wind_file(cfg.wind_file);
-    wind::TurbulenceField field(wind.field, config::field_points(cfg));
-    wind::GustBuffer buffer;
-    std::int64_t next = 0;
-    std::vector<wind::GustValue> g;
+    wind::FieldGusts gusts(wind::TurbulenceField(wind.field, config::field_points(cfg)));
     const std::size_t index = static_cast<std::size_t>(&s - cfg.sections.data());
     const auto gust_at = [&](double t, double& u, double& w) {
-        while (static_cast<double>(next) * wind.field.time_step <= t + wind.field.time_step) {
-            field.sample(next, g);
-            buffer.add({static_cast<double>(next) * wind.field.time_step, g[index].u, g[index].w});
-            ++next;
-        }
-        const auto v = buffer.at(t);
+        const auto v = gusts.at(index, t);
         u = v.u;
         w = v.w;
     };

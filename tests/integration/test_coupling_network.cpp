@@ -103,6 +103,31 @@ TEST(CouplingNetwork, ModalSpanOverDdsEqualsTheInProcessRunBitForBit) {
     for (auto* s : {&s1, &s2, &s3}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();
 }
 
+TEST(CouplingNetwork, BuffetingRunWithTheGustNodeEqualsTheInProcessRunBitForBit) {
+    // The solver's trials and commits with the gust node streaming turbulence to the sections;
+    // in-process the same field is computed in the solver: the same CSV, byte for byte.
+    CoupledRun r("buffeting", 59, {{"tsurumi", 60.0}, {"akashi", 40.0}}, 500);
+    std::ofstream(r.dir / "wind.yaml") << "name: w\nspectrum: von_karman\ntime_step: 0.01\nseed: 3\nlead_time: 1.0\n"
+                                       << "u: {intensity: 0.12, length_scale: 80, coherence_decay: 10}\n"
+                                       << "w: {intensity: 0.06, length_scale: 7, coherence_decay: 6.5}\n";
+    const std::string plain = r.text("span.yaml");
+    std::ofstream(r.span, std::ios::app) << "gust: {source: dds, wind: wind.yaml}\n";
+    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+    Process gust({kBin + "/windloads-gust", "--span", r.span.string(), "--dds-config", kConfig + "/dds/loopback.xml", "--quiet"},
+                 r.log("gust"));
+    Process net(r.solver("net.csv"), r.log("net"));
+    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
+    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
+    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
+    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    for (auto* p : {&s1, &s2, &gust}) EXPECT_TRUE(Process::exited_with(p->wait(30), 0)) << p->log();
+    // and the gust is really in it: without one the response differs.
+    std::ofstream(r.span) << plain;
+    Process calm(r.solver("calm.csv", {"--in-process"}), r.log("calm"));
+    ASSERT_TRUE(Process::exited_with(calm.wait(120), 0)) << calm.log();
+    EXPECT_NE(r.text("calm.csv"), r.text("local.csv"));
+}
+
 TEST(CouplingNetwork, TrialCommitAndRollbackAreBitIdenticalToTheModel) {
     CoupledRun r("rollback", 52, {{"akashi", 35.0}}, 10);
     Process section(r.section(1), r.log("s1"));

@@ -5,6 +5,7 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "wind/gust_buffer.hpp"
 #include "wind/turbulence_field.hpp"
 
 using namespace windloads::wind;
@@ -219,4 +220,32 @@ TEST(TurbulenceField, NotPositiveDefiniteNamesTheFrequency) {
         EXPECT_NE(std::string(e.what()).find("not positive definite at f = "), std::string::npos) << e.what();
     }
     EXPECT_THROW(TurbulenceField(settings, {{0.0, -1.0}}), std::invalid_argument);
+}
+
+TEST(GustBuffer, TheSamplesAroundTAloneDecideAndRolledBackTimesAreStillThere) {
+    // A buffer that has just received the sample at t (the generator barely ahead) and one with
+    // many samples after it: the same bits at every time, a sample's own value at its time (with
+    // the pair (t - dt, t) and f = 1, a + f (b - a) can miss b by an ulp).
+    auto sample = [](int n) {
+        return windloads::wind::GustSample{static_cast<double>(n) * 0.01, std::sin(0.37 * n), -1.5 + std::cos(0.11 * n)};
+    };
+    windloads::wind::GustBuffer just_in_time, ahead;
+    for (int n = 0; n <= 500; ++n) ahead.add(sample(n));
+    for (int n = 0; n < 400; ++n) {
+        just_in_time.add(sample(n));
+        const double t = static_cast<double>(n) * 0.01;
+        ASSERT_EQ(just_in_time.at(t).w, sample(n).w) << n;
+        ASSERT_EQ(ahead.at(t).w, sample(n).w) << n;
+        ASSERT_EQ(just_in_time.at(t).u, ahead.at(t).u) << n;
+        if (n > 0) {
+            const double between = t - 0.004;
+            ASSERT_EQ(just_in_time.at(between).w, ahead.at(between).w) << n;
+        }
+        just_in_time.forget_before(t);
+    }
+    // A later time, then an earlier one again (a rollback): kept until forgotten.
+    ahead.forget_before(2.0);
+    EXPECT_TRUE(ahead.covers(2.0));
+    EXPECT_EQ(ahead.at(2.0).u, std::sin(0.37 * 200));
+    EXPECT_FALSE(ahead.covers(1.5));
 }

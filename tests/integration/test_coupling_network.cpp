@@ -168,6 +168,42 @@ TEST(CouplingNetwork, TrialCommitAndRollbackAreBitIdenticalToTheModel) {
     EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
 }
 
+TEST(CouplingNetwork, RollbackInGustyWindReplaysTheSameLoads) {
+    // With the gust node streaming: commit 40 steps, roll back to 19, commit them again. The
+    // replayed steps need their gust again (kept by the section for as far as a rollback goes).
+    CoupledRun r("gusty_rollback", 60, {{"akashi", 35.0}}, 10);
+    std::ofstream(r.dir / "wind.yaml") << "name: w\nspectrum: kaimal\ntime_step: 0.01\nseed: 8\nlead_time: 2.0\n"
+                                       << "u: {sigma: 3.0, length_scale: 150, coherence_decay: 10}\n"
+                                       << "w: {sigma: 1.5, length_scale: 12, coherence_decay: 6.5}\n";
+    std::ofstream(r.span, std::ios::app) << "gust: {source: dds, wind: wind.yaml}\n";
+    Process section(r.section(1), r.log("s1"));
+    Process gust({kBin + "/windloads-gust", "--span", r.span.string(), "--dds-config", kConfig + "/dds/loopback.xml", "--quiet"},
+                 r.log("gust"));
+    ClientOptions o;
+    o.domain = r.domain;
+    o.dds_config = kConfig + "/dds/loopback.xml";
+    o.timeout = 20.0;
+    Client client({1}, o);
+    client.wait_for_sections(60);
+    auto motion = [](int n) { return SectionMotion{0.01 * std::sin(0.1 * n), 0.02 * std::cos(0.1 * n), 0.01 * std::sin(0.07 * n), 0.0}; };
+    std::vector<double> first;
+    for (int n = 0; n < 40; ++n) {
+        client.exchange(n, 1, 0.01 * n, {motion(n)});
+        const auto committed = client.commit(n);
+        ASSERT_EQ(committed[0].status & 512u, 0u) << "step " << n;
+        if (n >= 20) first.push_back(committed[0].lift);
+    }
+    ASSERT_NE(first.front(), first.back());
+    client.rollback(19);
+    for (int n = 20; n < 40; ++n) {
+        client.exchange(n, 1, 0.01 * n, {motion(n)});
+        ASSERT_EQ(client.commit(n)[0].lift, first[static_cast<std::size_t>(n - 20)]) << "replayed step " << n;
+    }
+    client.finish();
+    EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
+    EXPECT_TRUE(Process::exited_with(gust.wait(30), 0)) << gust.log();
+}
+
 TEST(CouplingNetwork, SectionKilledAndRestartedFromItsCheckpointChangesNothing) {
     CoupledRun r("restart", 53, {{"tsurumi", 150.0}}, 1500);
     const std::string checkpoint = (r.dir / "section1.ckpt").string();

@@ -12,39 +12,58 @@ namespace windloads::structure {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-// Eigenvalues of the aeroelastic system with the derivatives taken at circular frequency w.
-Eigen::VectorXcd eigenvalues_at(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double rho, double U, double w) {
-    const double B = deck.width;
-    const double q = 0.5 * rho * U * U;
-    const double K = B * w / U;
-    const auto fd = aero::equivalent_flutter_derivatives(deck, K / 2.0);
-    const auto& H = fd.H;
-    const auto& A = fd.A;
-    const double wh = 2.0 * kPi * s.heave_frequency, wa = 2.0 * kPi * s.pitch_frequency;
-    Eigen::Matrix2d M, C, Kst;
-    M << s.mass, 0.0, 0.0, s.inertia;
-    // structural minus aerodynamic damping and stiffness, unknowns (h, a)
-    C << 2.0 * s.mass * s.heave_damping * wh - q * B * K * H[0] / U, -q * B * K * H[1] * B / U,
-        -q * B * B * K * A[0] / U, 2.0 * s.inertia * s.pitch_damping * wa - q * B * B * K * A[1] * B / U;
-    Kst << s.mass * wh * wh - q * B * K * K * H[3] / B, -q * B * K * K * H[2],
-        -q * B * B * K * K * A[3] / B, s.inertia * wa * wa - q * B * B * K * K * A[2];
-    Eigen::Matrix4d Sys = Eigen::Matrix4d::Zero();
-    const Eigen::Matrix2d Minv = M.inverse();
-    Sys.topRightCorner<2, 2>() = Eigen::Matrix2d::Identity();
-    Sys.bottomLeftCorner<2, 2>() = -Minv * Kst;
-    Sys.bottomRightCorner<2, 2>() = -Minv * C;
-    return Eigen::EigenSolver<Eigen::Matrix4d>(Sys).eigenvalues();
+// Eigenvalues of the aeroelastic system with the derivatives taken at circular frequency w:
+// M q'' + (C - C_aero(w)) q' + (K - K_aero(w)) q = 0, the aerodynamic matrices projected on the
+// modes section by section (l_i Phi_i^T A_i Phi_i), as a 2n x 2n first-order system.
+Eigen::VectorXcd eigenvalues_at(const AeroelasticSpan& span, double U, double w) {
+    const auto& st = span.structure;
+    const auto n = static_cast<Eigen::Index>(st.modes.size());
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), C = M, K = M;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const auto& m = st.modes[static_cast<std::size_t>(j)];
+        const double wj = 2.0 * kPi * m.frequency_hz;
+        M(j, j) = m.generalized_mass;
+        C(j, j) = 2.0 * m.generalized_mass * m.damping * wj;
+        K(j, j) = m.generalized_mass * wj * wj;
+    }
+    for (std::size_t i = 0; i < st.sections(); ++i) {
+        const auto& deck = span.decks[i];
+        const double Ui = U * span.speed_ratio[i], B = deck.width, q = 0.5 * span.air_density * Ui * Ui;
+        const double k = B * w / Ui;  // K = B w / U
+        const auto fd = aero::equivalent_flutter_derivatives(deck, k / 2.0);
+        const auto& H = fd.H;
+        const auto& A = fd.A;
+        Eigen::Matrix2d Ca, Ka;  // (lift, moment) per (h', a') and per (h, a), Scanlan's form
+        Ca << q * B * k * H[0] / Ui, q * B * k * H[1] * B / Ui, q * B * B * k * A[0] / Ui, q * B * B * k * A[1] * B / Ui;
+        Ka << q * B * k * k * H[3] / B, q * B * k * k * H[2], q * B * B * k * k * A[3] / B, q * B * B * k * k * A[2];
+        Eigen::MatrixXd Phi(2, n);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            Phi(0, j) = st.modes[static_cast<std::size_t>(j)].heave[i];
+            Phi(1, j) = st.modes[static_cast<std::size_t>(j)].pitch[i];
+        }
+        C -= st.force_length[i] * Phi.transpose() * Ca * Phi;
+        K -= st.force_length[i] * Phi.transpose() * Ka * Phi;
+    }
+    Eigen::MatrixXd Sys = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    const Eigen::MatrixXd Minv = M.inverse();
+    Sys.topRightCorner(n, n) = Eigen::MatrixXd::Identity(n, n);
+    Sys.bottomLeftCorner(n, n) = -Minv * K;
+    Sys.bottomRightCorner(n, n) = -Minv * C;
+    return Eigen::EigenSolver<Eigen::MatrixXd>(Sys).eigenvalues();
 }
 }  // namespace
 
-std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double rho,
-                                            double U) {
+AeroelasticSpan section_span(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density) {
+    return {independent_sections({s}), {deck}, {1.0}, air_density};
+}
+
+std::vector<ModalDamping> aeroelastic_modes(const AeroelasticSpan& span, double U) {
     std::vector<ModalDamping> modes;
-    for (double f0 : {s.heave_frequency, s.pitch_frequency}) {
-        double w = 2.0 * kPi * f0;
+    for (const auto& mode : span.structure.modes) {
+        double w = 2.0 * kPi * mode.frequency_hz;
         ModalDamping m;
         for (int it = 0; it < 200; ++it) {
-            const auto ev = eigenvalues_at(s, deck, rho, U, w);
+            const auto ev = eigenvalues_at(span, U, w);
             // the eigenvalue with positive imaginary part closest to the current frequency
             std::complex<double> best;
             double gap = 1e300;
@@ -71,17 +90,27 @@ std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const ae
     return modes;
 }
 
-FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double rho, double lo, double hi,
-                           int grid) {
+std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double rho,
+                                            double U) {
+    return aeroelastic_modes(section_span(s, deck, rho), U);
+}
+
+FlutterPoint flutter_speed(const AeroelasticSpan& span, double lo, double hi, int grid) {
     FlutterPoint result;
-    auto damping = [&](double U, int mode) { return aeroelastic_modes(s, deck, rho, U)[static_cast<std::size_t>(mode)].damping; };
+    const std::size_t n = span.structure.modes.size();
+    auto damping = [&](double U, std::size_t mode) { return aeroelastic_modes(span, U)[mode].damping; };
+    auto all = [&](double U) {
+        std::vector<double> d;
+        for (const auto& m : aeroelastic_modes(span, U)) d.push_back(m.damping);
+        return d;
+    };
     double prev_U = lo;
-    std::vector<double> prev{damping(lo, 0), damping(lo, 1)};
+    std::vector<double> prev = all(lo);
     for (int i = 1; i <= grid; ++i) {
         const double U = lo + (hi - lo) * i / grid;
-        const std::vector<double> now{damping(U, 0), damping(U, 1)};
-        for (int mode = 0; mode < 2; ++mode) {
-            if (prev[static_cast<std::size_t>(mode)] > 0.0 && now[static_cast<std::size_t>(mode)] <= 0.0) {
+        const std::vector<double> now = all(U);
+        for (std::size_t mode = 0; mode < n; ++mode) {
+            if (prev[mode] > 0.0 && now[mode] <= 0.0) {
                 double a = prev_U, b = U;
                 for (int k = 0; k < 60; ++k) {
                     const double c = 0.5 * (a + b);
@@ -90,8 +119,8 @@ FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynam
                 const double Uf = 0.5 * (a + b);
                 if (!result.found || Uf < result.speed) {
                     result.speed = Uf;
-                    result.mode = mode;
-                    result.frequency = aeroelastic_modes(s, deck, rho, Uf)[static_cast<std::size_t>(mode)].frequency;
+                    result.mode = static_cast<int>(mode);
+                    result.frequency = aeroelastic_modes(span, Uf)[mode].frequency;
                     result.found = true;
                 }
             }
@@ -101,6 +130,11 @@ FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynam
         prev_U = U;
     }
     return result;
+}
+
+FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double rho, double lo, double hi,
+                           int grid) {
+    return flutter_speed(section_span(s, deck, rho), lo, hi, grid);
 }
 
 }  // namespace windloads::structure

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "aero/deck.hpp"
+#include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
 
 namespace windloads::structure {
@@ -30,12 +31,26 @@ std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const ae
 struct FlutterPoint {
     double speed = 0.0;      // [m/s]
     double frequency = 0.0;  // [Hz]
-    int mode = -1;           // 0 started from heave, 1 from pitch
+    int mode = -1;           // the structural mode it started from (section: 0 heave, 1 pitch)
     bool found = false;
 };
 
 FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density,
                            double speed_min, double speed_max, int grid = 200);
+
+// The same for the modes of a span: each section's aerodynamics (its deck, its speed U r_i with
+// r_i = U_i / U_0 fixed, so U is the first section's speed) projected on the modes,
+// l_i Phi_i^T A_i Phi_i; a 2n x 2n eigenproblem for n modes, one aeroelastic mode started from
+// each structural one.  A section oscillator is the one-section case (section_span).
+struct AeroelasticSpan {
+    ModalStructure structure;
+    std::vector<aero::DeckAerodynamics> decks;  // per section
+    std::vector<double> speed_ratio;            // U_i / U_0 per section
+    double air_density = 1.225;
+};
+AeroelasticSpan section_span(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density);
+std::vector<ModalDamping> aeroelastic_modes(const AeroelasticSpan& span, double speed);
+FlutterPoint flutter_speed(const AeroelasticSpan& span, double speed_min, double speed_max, int grid = 200);
 
 }  // namespace windloads::structure
 

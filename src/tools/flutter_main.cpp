@@ -6,6 +6,7 @@
 
 #include "cli/args.hpp"
 #include "config/deck_loader.hpp"
+#include "config/span.hpp"
 #include "config/structure.hpp"
 #include "structure/flutter.hpp"
 
@@ -14,16 +15,22 @@ using namespace windloads;
 namespace {
 
 const char* kUsage = R"(Usage: windloads-flutter --deck NAME|FILE --structure FILE [options]
+       windloads-flutter --span FILE --structure FILE [options]
        windloads-flutter --decay CSV [--column NAME] [--skip S]
 
 Frequency domain: the deck's equivalent flutter derivatives (MODEL.md) in the equations of a
 section oscillator (config/structures/*.yaml); for each speed the two aeroelastic modes
 (frequency iteration, 4x4 eigenproblem); the flutter speed is the lowest speed at which a mode's
 damping crosses zero from above.
+With --span: the structure's modes (or every section on its own springs) with every section's
+deck, projected on the modes section by section (2n x 2n eigenproblem for n modes); the speeds
+of all sections scale together and U is the first section's.
 
 Options:
   --deck NAME|FILE      deck (config/decks/NAME.yaml or a file)
-  --structure FILE      section oscillator
+  --span FILE           instead of --deck: a span (its sections' decks, positions, influence
+                        lengths and relative speeds; air density from the span)
+  --structure FILE      section oscillator, or modes with --span
   --air-density RHO     [kg/m^3] (default 1.225)
   --speed-min U         (default 5)      --speed-max U   (default 300)
   --table N             also print the modes at N speeds over the range (default 12)
@@ -80,43 +87,64 @@ int decay(const cli::Args& args) {
 
 int run(int argc, char** argv) {
     const cli::Args args(argc, argv, kUsage,
-                         {"--deck", "--structure", "--air-density", "--speed-min", "--speed-max", "--table", "--csv", "--decay",
+                         {"--deck", "--span", "--structure", "--air-density", "--speed-min", "--speed-max", "--table", "--csv", "--decay",
                           "--column", "--skip"},
                          {});
     if (args.has("--decay")) return decay(args);
-    const auto deck = load_deck(args.required("--deck"));
     const auto structure_file = config::load_structure_file(args.required("--structure"));
-    if (structure_file.modal()) {
-        throw cli::UsageError(structure_file.file + ": a modal structure; the frequency-domain flutter takes a section oscillator "
-                              "(mass, inertia, heave and pitch frequencies)");
+    structure::AeroelasticSpan system;
+    double width = 0.0;  // of the first section's deck, for the reduced frequency printed
+    if (args.has("--span")) {
+        const auto span = config::load_span_file(args.value("--span"));
+        system.structure = config::span_structure(structure_file, span);
+        for (const auto& sec : span.sections) {
+            system.decks.push_back(sec.deck);
+            system.speed_ratio.push_back(sec.mean_wind_speed / span.sections.front().mean_wind_speed);
+        }
+        system.air_density = args.number("--air-density", span.air_density);
+    } else {
+        if (structure_file.modal()) {
+            throw cli::UsageError(structure_file.file + ": a modal structure needs --span (its sections' positions and decks)");
+        }
+        system = structure::section_span(*structure_file.section, load_deck(args.required("--deck")), args.number("--air-density", 1.225));
     }
-    const auto& st = *structure_file.section;
-    const double rho = args.number("--air-density", 1.225);
+    width = system.decks.front().width;
     const double lo = args.number("--speed-min", 5.0), hi = args.number("--speed-max", 300.0);
-    if (!(lo > 0.0 && hi > lo && rho > 0.0)) throw cli::UsageError("need 0 < --speed-min < --speed-max and --air-density > 0");
+    if (!(lo > 0.0 && hi > lo && system.air_density > 0.0)) {
+        throw cli::UsageError("need 0 < --speed-min < --speed-max and --air-density > 0");
+    }
+    const std::size_t n = system.structure.modes.size();
     const long rows = args.integer("--table", 12);
-    std::printf("%8s | %9s %9s | %9s %9s\n", "U [m/s]", "f1 [Hz]", "zeta1", "f2 [Hz]", "zeta2");
+    if (rows > 0) {
+        std::printf("%8s", "U [m/s]");
+        for (std::size_t j = 1; j <= n; ++j) std::printf(" | %7s%zu [Hz] %6s%zu", "f", j, "zeta", j);
+        std::printf("\n");
+    }
     for (long i = 0; i < rows; ++i) {
         const double U = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(std::max(1L, rows - 1));
-        const auto m = structure::aeroelastic_modes(st, deck, rho, U);
-        std::printf("%8.2f | %9.4f %9.5f | %9.4f %9.5f\n", U, m[0].frequency, m[0].damping, m[1].frequency, m[1].damping);
+        std::printf("%8.2f", U);
+        for (const auto& m : structure::aeroelastic_modes(system, U)) std::printf(" | %12.4f %8.5f", m.frequency, m.damping);
+        std::printf("\n");
     }
     if (args.has("--csv")) {
         std::ofstream out(args.value("--csv"));
-        out << "speed,frequency_1,damping_1,frequency_2,damping_2\n";
+        out << "speed";
+        for (std::size_t j = 1; j <= n; ++j) out << ",frequency_" << j << ",damping_" << j;
+        out << '\n';
         for (int i = 0; i <= 400; ++i) {
             const double U = lo + (hi - lo) * i / 400.0;
-            const auto m = structure::aeroelastic_modes(st, deck, rho, U);
-            out << U << ',' << m[0].frequency << ',' << m[0].damping << ',' << m[1].frequency << ',' << m[1].damping << '\n';
+            out << U;
+            for (const auto& m : structure::aeroelastic_modes(system, U)) out << ',' << m.frequency << ',' << m.damping;
+            out << '\n';
         }
     }
-    const auto f = structure::flutter_speed(st, deck, rho, lo, hi);
+    const auto f = structure::flutter_speed(system, lo, hi);
     if (!f.found) {
         std::printf("no flutter between %.1f and %.1f m/s\n", lo, hi);
         return cli::kExitOk;
     }
     std::printf("flutter: U = %.3f m/s, f = %.4f Hz, K = %.4f (mode started from %s)\n", f.speed, f.frequency,
-                deck.width * 2.0 * 3.14159265358979323846 * f.frequency / f.speed, f.mode == 0 ? "heave" : "pitch");
+                width * 2.0 * 3.14159265358979323846 * f.frequency / f.speed, system.structure.modes[static_cast<std::size_t>(f.mode)].name.c_str());
     std::printf("flutter_speed=%.6f\n", f.speed);
     return cli::kExitOk;
 }

@@ -65,6 +65,32 @@ structure::CouplingSettings settings(double seconds) {
 }
 
 fs::path write_file(const std::string& name, const std::string& text) { return test_support::write_temp_file("modal", name, text); }
+
+// Damping of mode j from the free decay of a coupled in-process run over three Tsurumi sections
+// at speed U (mode j started at 0.01, 80 s, the first 20 s skipped).
+double free_decay_damping(const structure::ModalStructure& m, double U, std::size_t j) {
+    structure::InProcessLoads loads(tsurumi_sections(3, U));
+    structure::ModalState q0;
+    q0.q.assign(m.modes.size(), 0.0);
+    q0.q[j] = 0.01;
+    const auto h = structure::run_coupled(m, {0.0, 0.0, 0.0}, q0, loads, settings(80.0));
+    std::vector<double> t, q;
+    for (const auto& r : h) {
+        t.push_back(r.time);
+        q.push_back(r.modal[j]);
+    }
+    return structure::decay_damping(t, q, 20.0).damping;
+}
+
+// The time-domain onset of mode j between 3% below and 3% above a speed (damping > 0 below,
+// < 0 above, asserted), by linear interpolation of the damping.
+double time_domain_onset(const structure::ModalStructure& m, double speed, std::size_t j) {
+    const double below = 0.97 * speed, above = 1.03 * speed;
+    const double d_below = free_decay_damping(m, below, j), d_above = free_decay_damping(m, above, j);
+    EXPECT_GT(d_below, 0.0);
+    EXPECT_LT(d_above, 0.0);
+    return below + (above - below) * d_below / (d_below - d_above);
+}
 }  // namespace
 
 TEST(ModalStructure, FreeVibrationKeepsItsShapeAndFrequency) {
@@ -115,23 +141,7 @@ TEST(ModalStructure, SineShapedSpanFluttersAtTheSectionFlutterSpeed) {
     const auto fd = structure::flutter_speed(tsurumi_like(), deck, 1.225, 50.0, 300.0);
     ASSERT_TRUE(fd.found);
     const std::vector<double> shape{std::sin(kPi / 6), std::sin(kPi / 2), std::sin(5 * kPi / 6)};
-    auto pitch_damping = [&](double U) {
-        structure::InProcessLoads loads(tsurumi_sections(3, U));
-        structure::ModalState q0;
-        q0.q = {0.0, 0.01};
-        const auto h = structure::run_coupled(two_modes(shape, {100.0, 100.0, 100.0}), {0.0, 0.0, 0.0}, q0, loads, settings(80.0));
-        std::vector<double> t, q;
-        for (const auto& r : h) {
-            t.push_back(r.time);
-            q.push_back(r.modal[1]);
-        }
-        return structure::decay_damping(t, q, 20.0).damping;
-    };
-    const double below = 0.97 * fd.speed, above = 1.03 * fd.speed;
-    const double d_below = pitch_damping(below), d_above = pitch_damping(above);
-    ASSERT_GT(d_below, 0.0);
-    ASSERT_LT(d_above, 0.0);
-    const double onset = below + (above - below) * d_below / (d_below - d_above);
+    const double onset = time_domain_onset(two_modes(shape, {100.0, 100.0, 100.0}), fd.speed, 1);
     EXPECT_NEAR(onset / fd.speed, 1.0, 0.02);
 }
 
@@ -179,4 +189,52 @@ TEST(ModalStructure, BadModalConfigsNameFileLineAndKey) {
     } catch (const config::ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("short.yaml:5: mode 'a': a section at y = -871.1"), std::string::npos) << e.what();
     }
+}
+
+TEST(ModalStructure, FrequencyDomainFlutterOfASpanIsTheSectionsWhenItsModesShareAShape) {
+    // The shipped Akashi-like span: its symmetric bending and torsion modes share the half-sine
+    // shape and the antisymmetric mode is orthogonal to them, so the span's aeroelastic
+    // equations are those of one section with the same mass, inertia and frequencies.
+    const auto span = config::load_span_file(WINDLOADS_CONFIG_DIR "/spans/akashi_8.yaml");
+    const auto c = config::load_structure_file(WINDLOADS_CONFIG_DIR "/structures/akashi_span_modes.yaml");
+    structure::AeroelasticSpan system{config::span_structure(c, span), {}, {}, span.air_density};
+    for (const auto& s : span.sections) {
+        system.decks.push_back(s.deck);
+        system.speed_ratio.push_back(1.0);
+    }
+    structure::SectionOscillator section;
+    section.mass = 23000.0;
+    section.inertia = 3.312e6;
+    section.heave_frequency = 0.064;
+    section.pitch_frequency = 0.150;
+    section.heave_damping = section.pitch_damping = 0.005;
+    const auto span_flutter = structure::flutter_speed(system, 20.0, 150.0);
+    const auto section_flutter = structure::flutter_speed(section, span.sections[0].deck, span.air_density, 20.0, 150.0);
+    ASSERT_TRUE(span_flutter.found && section_flutter.found);
+    EXPECT_EQ(span_flutter.mode, 2);  // the torsion mode
+    EXPECT_NEAR(span_flutter.speed / section_flutter.speed, 1.0, 1e-9);
+    EXPECT_NEAR(span_flutter.frequency / section_flutter.frequency, 1.0, 1e-9);
+    // and the antisymmetric bending mode keeps its own, purely aerodynamic, damping
+    const auto modes = structure::aeroelastic_modes(system, 40.0);
+    ASSERT_EQ(modes.size(), 3u);
+    EXPECT_GT(modes[1].damping, 0.005);
+}
+
+TEST(ModalStructure, TimeDomainOnsetMatchesTheModalFrequencyDomainFlutterForUnlikeShapes) {
+    // Bending and torsion of different shapes over three Tsurumi sections: the coupling is
+    // weaker than a section's, and the two methods must still agree (within 2%).
+    const auto s = tsurumi_like();
+    structure::ModalStructure m;
+    m.force_length = {100.0, 100.0, 100.0};
+    m.modes.push_back({"bending", 0.0, s.heave_frequency, s.heave_damping, {0.5, 1.0, 0.5}, {0.0, 0.0, 0.0}});
+    m.modes.push_back({"torsion", 0.0, s.pitch_frequency, s.pitch_damping, {0.0, 0.0, 0.0}, {1.0, 0.6, 1.0}});
+    for (auto& mode : m.modes) mode.generalized_mass = structure::lumped_generalized_mass(mode, m.force_length, s.mass, s.inertia);
+    const auto deck = test_support::shipped_deck("tsurumi");
+    const structure::AeroelasticSpan system{m, {deck, deck, deck}, {1.0, 1.0, 1.0}, 1.225};
+    const auto fd = structure::flutter_speed(system, 50.0, 400.0);
+    ASSERT_TRUE(fd.found);
+    const auto section = structure::flutter_speed(s, deck, 1.225, 50.0, 400.0);
+    EXPECT_GT(std::abs(fd.speed / section.speed - 1.0), 0.01) << "unlike shapes should move the flutter speed";
+    const double onset = time_domain_onset(m, fd.speed, 1);
+    EXPECT_NEAR(onset / fd.speed, 1.0, 0.02);
 }

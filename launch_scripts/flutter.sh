@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Flutter of a section, two ways: the frequency-domain flutter speed (windloads-flutter) and a
-# sweep of time-domain coupled simulations over DDS (one section node, windloads-solver with
-# implicit coupling) whose free-decay damping crosses zero at the onset.  Plots the response
-# histories and the damping against wind speed (PNG) and prints both speeds.
+# Flutter of a section, or of a span's modes, two ways: the frequency-domain flutter speed
+# (windloads-flutter) and a sweep of time-domain coupled simulations over DDS (section nodes,
+# windloads-solver with implicit coupling) whose free-decay damping crosses zero at the onset.
+# Plots the response histories and the damping against wind speed (PNG) and prints both speeds.
 #
-# Usage: launch_scripts/flutter.sh [--deck NAME] [--structure FILE] [--factors LIST] [--seconds S]
-#                                  [--out DIR] [--domain N]
-#   --deck NAME        deck in config/decks (default tsurumi)
-#   --structure FILE   section oscillator (default config/structures/tsurumi_section.yaml)
+# Usage: launch_scripts/flutter.sh [--deck NAME | --span FILE] [--structure FILE] [--factors LIST]
+#                                  [--seconds S] [--out DIR] [--domain N]
+#   --deck NAME        deck in config/decks (default tsurumi): one section
+#   --span FILE        instead: a span (its sections' speeds all scaled), e.g. config/spans/akashi_8.yaml
+#                      with --structure config/structures/akashi_span_modes.yaml
+#   --structure FILE   section oscillator or modes (default config/structures/tsurumi_section.yaml)
 #   --factors LIST     speeds as fractions of the frequency-domain flutter speed
 #                      (default 0.9,0.95,0.98,1.02,1.05,1.1)
 #   --seconds S        simulated time per speed (default 70)
@@ -18,6 +20,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
 source "$here/launch_scripts/lib.sh"
 deck=tsurumi
+span_file=""
 structure="$here/config/structures/tsurumi_section.yaml"
 factors="0.9,0.95,0.98,1.02,1.05,1.1"
 seconds=70
@@ -26,6 +29,7 @@ domain=0
 while (($#)); do
   case "$1" in
     --deck) deck="$2"; shift 2 ;;
+    --span) span_file="$2"; shift 2 ;;
     --structure) structure="$2"; shift 2 ;;
     --factors) factors="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
@@ -37,17 +41,49 @@ while (($#)); do
 done
 windloads_prepare
 mkdir -p "$out"
-"$bin/windloads-flutter" --deck "$deck" --structure "$structure" --speed-min 5 --speed-max 400 --table 0 \
+if [[ -n "$span_file" ]]; then
+  span_file="$(cd "$(dirname "$span_file")" && pwd)/$(basename "$span_file")"
+  fd_source=(--span "$span_file")
+else
+  fd_source=(--deck "$deck")
+fi
+"$bin/windloads-flutter" "${fd_source[@]}" --structure "$structure" --speed-min 5 --speed-max 400 --table 0 \
   --csv "$out/frequency_domain.csv" | tee "$out/frequency_domain.txt"
 uf=$(sed -n 's/^flutter_speed=//p' "$out/frequency_domain.txt")
 [[ -n "$uf" ]] || { echo "flutter.sh: no flutter speed in the frequency domain" >&2; exit 1; }
+# The response to measure, and the initial condition that starts it: a modal structure's
+# flutter mode (q_j, only that mode displaced), else the first section's pitch.
+if grep -q '^modes:' "$structure"; then
+  mode=$(sed -n 's/^flutter_mode=//p' "$out/frequency_domain.txt")
+  modes=$(sed -n 's/^modes=//p' "$out/frequency_domain.txt")
+  column="q_$mode"
+  initial="--initial-modes $(awk -v n="$modes" -v j="$mode" 'BEGIN { for (i = 1; i <= n; i++) printf "%s%s", (i > 1 ? "," : ""), (i == j ? "0.01" : "0") }')"
+else
+  column="alpha_1"
+  initial=""
+fi
 steps=$(awk -v s="$seconds" 'BEGIN { printf "%d", s / 0.01 }')
 echo "speed,damping,frequency" >"$out/time_domain.csv"
 for f in ${factors//,/ }; do
   U=$(awk -v f="$f" -v u="$uf" 'BEGIN { printf "%.4f", f * u }')
   run="$out/U_$U"
   mkdir -p "$run"
-  cat >"$run/span.yaml" <<YAML
+  if [[ -n "$span_file" ]]; then
+    # The span with every section's speed scaled so that the first section's is U.
+    /usr/bin/python3 - "$span_file" "$run/span.yaml" "$U" "$domain" "$steps" <<'PY'
+import re, sys, os
+src, dst, U, domain, steps = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4], sys.argv[5]
+text = open(src).read()
+speeds = [float(x) for x in re.findall(r"mean_wind_speed:\s*([0-9.eE+-]+)", text)]
+scale = U / speeds[0]
+text = re.sub(r"(mean_wind_speed:\s*)([0-9.eE+-]+)", lambda m: m.group(1) + repr(float(m.group(2)) * scale), text)
+text = re.sub(r"(?m)^steps:.*$", "steps: " + steps, text)
+text = re.sub(r"(?m)^  domain_id:.*$", "  domain_id: " + domain, text)
+text = re.sub(r"deck: ([a-z_0-9]+)([,}])", lambda m: "deck: " + os.path.join(os.path.dirname(src), "..", "decks", m.group(1) + ".yaml") + m.group(2), text)
+open(dst, "w").write(text)
+PY
+  else
+    cat >"$run/span.yaml" <<YAML
 name: flutter_$U
 dds: {domain_id: $domain}
 time_step: 0.01
@@ -56,13 +92,15 @@ motion: {kind: harmonic, amplitude: 0, frequency_hz: 1}
 sections:
   - {id: 1, y: 0, deck: $deck, influence_length: 1, mean_wind_speed: $U}
 YAML
-  sed -i "s|deck: $deck,|deck: $here/config/decks/$deck.yaml,|" "$run/span.yaml"
+    sed -i "s|deck: $deck,|deck: $here/config/decks/$deck.yaml,|" "$run/span.yaml"
+  fi
+  # shellcheck disable=SC2086  # $initial is a word list by design
   WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$run/span.yaml" --out "$run" \
-    --solver "--structure $structure --coupling implicit --out $run/response.csv" | grep "windloads-solver:" || true
-  d=$("$bin/windloads-flutter" --decay "$run/response.csv")
+    --solver "--structure $structure --coupling implicit $initial --out $run/response.csv" | grep "windloads-solver:" || true
+  d=$("$bin/windloads-flutter" --decay "$run/response.csv" --column "$column")
   damping=$(sed -n 's/.*damping=\([^ ]*\).*/\1/p' <<<"$d")
   frequency=$(sed -n 's/.*frequency=\([^ ]*\).*/\1/p' <<<"$d")
   echo "U = $U m/s: damping $damping, frequency $frequency Hz"
   echo "$U,$damping,$frequency" >>"$out/time_domain.csv"
 done
-/usr/bin/python3 "$here/src/tools/plot_flutter.py" "$out" "$uf"
+/usr/bin/python3 "$here/src/tools/plot_flutter.py" "$out" "$uf" "$column"

@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
     }
     std::printf("flutter: U = %.3f m/s, f = %.4f Hz, K = %.4f (mode started from %s)\n", f.speed, f.frequency,
                 width * 2.0 * 3.14159265358979323846 * f.frequency / f.speed, system.structure.modes[static_cast<std::size_t>(f.mode)].name.c_str());
-    std::printf("flutter_speed=%.6f\n", f.speed);
+    std::printf("flutter_speed=%.6f\nflutter_mode=%d\nmodes=%zu\n", f.speed, f.mode + 1, n);
     return cli::kExitOk;
 }
 

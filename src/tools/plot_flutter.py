@@ -2,7 +2,8 @@
 """Plots of launch_scripts/flutter.sh: DIR/U_*/response.csv, DIR/time_domain.csv and
 DIR/frequency_domain.csv -> DIR/flutter_responses.png and DIR/flutter_damping.png; prints the
 time-domain onset (zero crossing of the damping, linear interpolation) beside the
-frequency-domain flutter speed given as the second argument.  Needs python3-matplotlib."""
+frequency-domain flutter speed given as the second argument.  The third, optional, names the
+response column (default alpha_1; q_3 for a modal run's third mode).  Needs python3-matplotlib."""
 import csv
 import glob
 import os
@@ -19,13 +20,13 @@ def rows(path):
         return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
-def main(directory, uf):
+def main(directory, uf, column="alpha_1"):
     runs = sorted(glob.glob(os.path.join(directory, "U_*", "response.csv")), key=lambda p: float(p.split("U_")[1].split("/")[0]))
     fig, axes = plt.subplots(len(runs), 1, figsize=(8, 1.6 * len(runs) + 0.8), sharex=True, squeeze=False)
     for ax, path in zip(axes[:, 0], runs):
         r = rows(path)
-        ax.plot([float(x["time"]) for x in r], [float(x["alpha_1"]) for x in r], lw=0.7)
-        ax.set_ylabel("alpha [rad]", fontsize=8)
+        ax.plot([float(x["time"]) for x in r], [float(x[column]) for x in r], lw=0.7)
+        ax.set_ylabel(column, fontsize=8)
         ax.set_title(f"U = {path.split('U_')[1].split('/')[0]} m/s", fontsize=8)
         ax.grid(True, alpha=0.3)
     axes[-1, 0].set_xlabel("time [s]")
@@ -43,8 +44,12 @@ def main(directory, uf):
             onset = U[i] + (U[i + 1] - U[i]) * z[i] / (z[i] - z[i + 1])
             break
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.plot([float(x["speed"]) for x in fd], [float(x["damping_1"]) for x in fd], "k--", lw=0.8, label="frequency domain, mode 1")
-    ax.plot([float(x["speed"]) for x in fd], [float(x["damping_2"]) for x in fd], "k-", lw=0.8, label="frequency domain, mode 2")
+    styles = ["k--", "k-", "k-.", "k:"]
+    for k in range(1, 100):
+        if f"damping_{k}" not in fd[0]:
+            break
+        ax.plot([float(x["speed"]) for x in fd], [float(x[f"damping_{k}"]) for x in fd], styles[(k - 1) % 4], lw=0.8,
+                label=f"frequency domain, mode {k}")
     ax.plot(U, z, "o", color="tab:red", label="time domain over DDS (free decay)")
     ax.axhline(0.0, color="grey", lw=0.5)
     ax.axvline(uf, color="grey", lw=0.5, ls=":")
@@ -67,8 +72,8 @@ def main(directory, uf):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3 or sys.argv[1] in ("-h", "--help"):
+    if len(sys.argv) not in (3, 4) or sys.argv[1] in ("-h", "--help"):
         print(__doc__)
-        print("usage: plot_flutter.py DIR FLUTTER_SPEED")
+        print("usage: plot_flutter.py DIR FLUTTER_SPEED [COLUMN]")
         sys.exit(0 if len(sys.argv) >= 2 and sys.argv[1] in ("-h", "--help") else 2)
-    sys.exit(main(sys.argv[1], float(sys.argv[2])))
+    sys.exit(main(sys.argv[1], float(sys.argv[2]), *sys.argv[3:]))

@@ -299,6 +299,7 @@ int run(int argc, char** argv) {
     };
     auto recorder_has = [&](long long step) {
         return [&, step] {
+            if (recorded_through >= step) return true;  // the usual case: no heartbeat to read per step
             read_beats();
             return recorded_through >= step;
         };
@@ -363,7 +364,12 @@ int run(int argc, char** argv) {
             publish_step(n);
             // Every section's load; a section that owes one, and the gust generator it may be
             // waiting on, must keep their heartbeat.
-            const auto why = await([&] { return collect(n) || (resend_to_restarted(n), false); }, [&] {
+            auto step_answered = [&] {
+                if (collect(n)) return true;
+                resend_to_restarted(n);
+                return false;
+            };
+            const auto why = await(step_answered, [&] {
                 const double now = nodes::now_seconds();
                 std::string lost;
                 for (const auto& sec : span.sections) {

@@ -1,9 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
-project(windloads VERSION 0.1.0 LANGUAGES C CXX)
+project(windloads VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Debian's interpreter, which has numpy, scipy and matplotlib (python3-*); another python3 may
+# come first on PATH without them.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
@@ -23,8 +28,65 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Python3 COMPONENTS Interpreter)
 
+# ---------------------------------------------------------------------------------------------
+# Layout.  The build tree is laid out like an installed one (bin/, lib/, share/windloads/), so the
+# one rule "the data is at <libdir>/../share/windloads" finds the configs in both, and an installed
+# tree that is copied or moved keeps working (RPATHs are $ORIGIN-relative too).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/private)  # private static libraries: not installed
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # private libraries go into shared ones and the Python module
+set(windloads_datadir ${CMAKE_INSTALL_DATADIR}/windloads)
+set(windloads_cmakedir ${CMAKE_INSTALL_LIBDIR}/cmake/windloads)
+file(RELATIVE_PATH windloads_data_from_libdir ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_FULL_DATADIR}/windloads)
+file(RELATIVE_PATH windloads_lib_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH windloads_bin_from_datadir ${CMAKE_INSTALL_FULL_DATADIR}/windloads ${CMAKE_INSTALL_FULL_BINDIR})
+file(RELATIVE_PATH windloads_prefix_from_pcdir ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${windloads_lib_from_bindir}")  # executables; libraries set $ORIGIN
+
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/windloads/version.hpp @ONLY)
+
+# The build tree's share/windloads: links to the sources it installs.
+set(windloads_plot_scripts src/tools/plot_fit.py src/tools/plot_flutter.py src/tools/plot_span.py
+                           src/tools/plot_validation.py src/tools/plot_wind.py)
+set(build_data ${PROJECT_BINARY_DIR}/${windloads_datadir})
+file(MAKE_DIRECTORY ${build_data}/plots)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/config ${build_data}/config SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/idl ${build_data}/idl SYMBOLIC)
+foreach(script ${windloads_plot_scripts})
+  get_filename_component(script_name ${script} NAME)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${script} ${build_data}/plots/${script_name} SYMBOLIC)
+endforeach()
+
+# ---------------------------------------------------------------------------------------------
+# Public libraries: shared, versioned, exported as windloads::<name> (include/windloads/ is their API).
+function(windloads_public_library target export_name)
+  add_library(${target} SHARED ${ARGN})
+  add_library(windloads::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES
+    EXPORT_NAME ${export_name}
+    VERSION ${PROJECT_VERSION}
+    SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}  # 0.x: a minor release may break the ABI
+    INSTALL_RPATH "$ORIGIN")
+  target_include_directories(${target}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+    PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  install(TARGETS ${target} EXPORT windloadsTargets
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+# Private libraries: static, headers in src/, linked into executables and public libraries.
+function(windloads_private_library target)
+  add_library(${target} STATIC ${ARGN})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+endfunction()
+
 # The physics: no DDS, no files, no YAML.
-add_library(windloads_aero
+windloads_public_library(windloads_aero aero
   src/aero/indicial_function.cpp
   src/aero/exact_memory.cpp
   src/aero/truncated_sum.cpp
@@ -33,70 +95,70 @@ add_library(windloads_aero
   src/aero/flutter_derivatives.cpp
   src/aero/thin_airfoil.cpp
   src/aero/state_codec.cpp)
-target_include_directories(windloads_aero PUBLIC src)
 
 # Turbulence: spectra, coherence, streamed spectral-representation synthesis (pure).
-add_library(windloads_wind src/wind/spectra.cpp src/wind/turbulence_field.cpp)
-target_include_directories(windloads_wind PUBLIC src)
-target_link_libraries(windloads_wind PUBLIC Eigen3::Eigen)
-
-# Example structural models and partitioned coupling (pure).
-add_library(windloads_structure src/structure/section_oscillator.cpp src/structure/modal_structure.cpp src/structure/coupling.cpp src/structure/flutter.cpp)
-target_link_libraries(windloads_structure PUBLIC windloads_aero Eigen3::Eigen)
+windloads_public_library(windloads_wind wind src/wind/spectra.cpp src/wind/turbulence_field.cpp)
+target_link_libraries(windloads_wind PRIVATE Eigen3::Eigen)
 
 # Identification of indicial functions from flutter derivatives (pure; Eigen's LM).
-add_library(windloads_fit src/fit/indicial_fit.cpp)
-target_link_libraries(windloads_fit PUBLIC windloads_aero Eigen3::Eigen)
+windloads_public_library(windloads_fit fit src/fit/indicial_fit.cpp)
+target_link_libraries(windloads_fit PUBLIC windloads_aero PRIVATE Eigen3::Eigen)
 
-# YAML -> validated parameter structs.
-add_library(windloads_motion src/motion/forced_motion.cpp)
-target_include_directories(windloads_motion PUBLIC src)
+# Deck files and where configs are found (names, $WINDLOADS_CONFIG_PATH, the shipped configs).
+windloads_public_library(windloads_config config src/config/yaml_reader.cpp src/config/deck_loader.cpp src/config/search_path.cpp)
+target_link_libraries(windloads_config PUBLIC windloads_aero PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+target_compile_definitions(windloads_config PRIVATE WINDLOADS_DATA_FROM_LIBDIR="${windloads_data_from_libdir}")
 
-add_library(windloads_config
-  src/config/yaml_reader.cpp
-  src/config/deck_loader.cpp
-  src/config/span.cpp
-  src/config/flutter_csv.cpp
-  src/config/wind.cpp
-  src/config/structure.cpp)
-target_link_libraries(windloads_config PUBLIC windloads_aero windloads_motion windloads_wind windloads_structure yaml-cpp)
+# Example structural models, partitioned coupling, frequency-domain flutter (pure).
+windloads_private_library(windloads_structure src/structure/section_oscillator.cpp src/structure/modal_structure.cpp
+                          src/structure/coupling.cpp src/structure/flutter.cpp)
+target_link_libraries(windloads_structure PUBLIC windloads_aero Eigen3::Eigen)
+
+windloads_private_library(windloads_motion src/motion/forced_motion.cpp)
+
+# Span, wind, structure and flutter-derivative files -> validated parameter structs.
+windloads_private_library(windloads_span_config src/config/span.cpp src/config/flutter_csv.cpp src/config/wind.cpp
+                          src/config/structure.cpp)
+target_link_libraries(windloads_span_config PUBLIC windloads_config windloads_motion windloads_wind windloads_structure yaml-cpp)
 
 # Command-line handling of every executable.
-add_library(windloads_cli src/cli/args.cpp)
-target_link_libraries(windloads_cli PUBLIC windloads_config)
+windloads_private_library(windloads_cli src/cli/args.cpp)
+target_link_libraries(windloads_cli PUBLIC windloads_span_config)
 
-# Validation experiments (pure, no files).
-add_library(windloads_tools src/tools/forced_oscillation.cpp src/tools/load_csv.cpp src/tools/span_records.cpp)
-target_link_libraries(windloads_tools PUBLIC windloads_aero windloads_config Eigen3::Eigen)
-
-add_executable(windloads-validate src/tools/validate_main.cpp src/tools/published_results.cpp)
-target_link_libraries(windloads-validate PRIVATE windloads_tools windloads_cli)
-target_compile_definitions(windloads-validate PRIVATE
-  WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-  WINDLOADS_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/tools/plot_validation.py")
-
-add_executable(windloads-fit src/tools/fit_main.cpp)
-target_link_libraries(windloads-fit PRIVATE windloads_fit windloads_cli)
-target_compile_definitions(windloads-fit PRIVATE
-  WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
-  WINDLOADS_FIT_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/tools/plot_fit.py")
-
-add_executable(windloads-bench src/tools/bench_main.cpp)
-target_link_libraries(windloads-bench PRIVATE windloads_config windloads_wind benchmark::benchmark)
-target_compile_definitions(windloads-bench PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-
+# Validation experiments and the record file format (no DDS).
+windloads_private_library(windloads_tools src/tools/forced_oscillation.cpp src/tools/load_csv.cpp src/tools/span_records.cpp)
+target_link_libraries(windloads_tools PUBLIC windloads_aero windloads_span_config Eigen3::Eigen)
 
 # Wire types generated by idlc (cyclonedds-tools) from idl/windloads.idl.
 idlc_generate(TARGET windloads_idl FILES idl/windloads.idl WARNINGS no-implicit-extensibility)
 
 # Transport: a thin C++ layer over the Cyclone DDS C API.
-add_library(windloads_dds src/dds/entity.cpp src/dds/topics.cpp)
-target_link_libraries(windloads_dds PUBLIC windloads_idl CycloneDDS::ddsc)
-target_include_directories(windloads_dds PUBLIC src)
-target_compile_definitions(windloads_dds PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+windloads_private_library(windloads_dds src/dds/entity.cpp src/dds/topics.cpp)
+target_link_libraries(windloads_dds PUBLIC windloads_idl CycloneDDS::ddsc windloads_config)
+
+# The client library for structural solvers (C++), and its C interface (C, Fortran).  Only the
+# API in include/windloads/client.hpp leaves the library: the DDS layer inside stays hidden.
+windloads_public_library(windloads_client client src/client/client.cpp)
+target_link_libraries(windloads_client PRIVATE windloads_dds)
+set_target_properties(windloads_client PROPERTIES CXX_VISIBILITY_PRESET hidden C_VISIBILITY_PRESET hidden
+                                                  VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(windloads_client PRIVATE "LINKER:--exclude-libs,ALL")
+windloads_public_library(windloads_client_c client_c src/client/client_c.cpp)
+target_link_libraries(windloads_client_c PRIVATE windloads_client)
+
+# ---------------------------------------------------------------------------------------------
+# Executables: one small main() each.
+add_executable(windloads-validate src/tools/validate_main.cpp src/tools/published_results.cpp)
+target_link_libraries(windloads-validate PRIVATE windloads_tools windloads_cli)
+
+add_executable(windloads-fit src/tools/fit_main.cpp)
+target_link_libraries(windloads-fit PRIVATE windloads_fit windloads_cli)
+
+add_executable(windloads-bench src/tools/bench_main.cpp)
+target_link_libraries(windloads-bench PRIVATE windloads_span_config windloads_wind benchmark::benchmark)
 
 # Process wiring: one small main() per node over a shared support file.
-add_library(windloads_nodes src/nodes/node_support.cpp src/nodes/section_service.cpp)
+windloads_private_library(windloads_nodes src/nodes/node_support.cpp src/nodes/section_service.cpp)
 target_link_libraries(windloads_nodes PUBLIC windloads_dds windloads_cli)
 foreach(node section motion record gust)
   add_executable(windloads-${node} src/nodes/${node}_main.cpp)
@@ -104,19 +166,44 @@ foreach(node section motion record gust)
 endforeach()
 target_link_libraries(windloads-record PRIVATE windloads_tools)  # the record file format
 
-# The client library for structural solvers (C++ and C interfaces) and its minimal C example.
-add_library(windloads_client src/client/client.cpp src/client/client_c.cpp)
-target_include_directories(windloads_client PUBLIC src/client)
-target_link_libraries(windloads_client PRIVATE windloads_dds)
-target_compile_definitions(windloads_client PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_executable(windloads-solver src/tools/solver_main.cpp)
 target_link_libraries(windloads-solver PRIVATE windloads_client windloads_structure windloads_cli)
 add_executable(windloads-flutter src/tools/flutter_main.cpp)
 target_link_libraries(windloads-flutter PRIVATE windloads_structure windloads_cli)
-target_compile_definitions(windloads-flutter PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 add_executable(windloads-client-example src/client/example_client.c)
-target_link_libraries(windloads-client-example PRIVATE windloads_client m)
+target_link_libraries(windloads-client-example PRIVATE windloads_client_c m)
 
+set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-solver
+    windloads-validate windloads-fit windloads-flutter windloads-bench windloads-client-example)
+
+# ---------------------------------------------------------------------------------------------
+# Install: cmake --install build --prefix P
+install(TARGETS ${windloads_executables} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/windloads DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/windloads/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/windloads)
+install(DIRECTORY config/ DESTINATION ${windloads_datadir}/config)
+install(FILES ${windloads_plot_scripts} DESTINATION ${windloads_datadir}/plots)
+install(FILES idl/windloads.idl DESTINATION ${windloads_datadir}/idl)
+# The experiment scripts; setting up, testing and fuzzing are the repository's business.
+install(DIRECTORY launch_scripts/ DESTINATION ${windloads_datadir}/launch_scripts USE_SOURCE_PERMISSIONS
+        PATTERN setup.sh EXCLUDE PATTERN run_tests.sh EXCLUDE PATTERN fuzz.sh EXCLUDE)
+configure_file(cmake/installed.sh.in ${PROJECT_BINARY_DIR}/installed.sh @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/installed.sh DESTINATION ${windloads_datadir}/launch_scripts)
+install(FILES src/client/example_client.c DESTINATION ${windloads_datadir}/examples/c)
+
+# The CMake package: find_package(windloads 0.2 CONFIG REQUIRED) -> windloads::client, ...
+install(EXPORT windloadsTargets NAMESPACE windloads:: DESTINATION ${windloads_cmakedir})
+configure_package_config_file(cmake/windloadsConfig.cmake.in ${PROJECT_BINARY_DIR}/windloadsConfig.cmake
+                              INSTALL_DESTINATION ${windloads_cmakedir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/windloadsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/windloadsConfig.cmake ${PROJECT_BINARY_DIR}/windloadsConfigVersion.cmake
+        DESTINATION ${windloads_cmakedir})
+
+# pkg-config for the C client: pkg-config --cflags --libs windloads-client
+configure_file(cmake/windloads-client.pc.in ${PROJECT_BINARY_DIR}/windloads-client.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/windloads-client.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# ---------------------------------------------------------------------------------------------
 # Fuzz targets (libFuzzer): configure a separate build with clang and -DWINDLOADS_FUZZ=ON
 # (launch_scripts/fuzz.sh does).
 option(WINDLOADS_FUZZ "Build the libFuzzer targets (clang only)" OFF)
@@ -124,7 +211,6 @@ if(WINDLOADS_FUZZ)
   foreach(target deck_yaml section_samples)
     add_executable(fuzz_${target} tests/fuzz/fuzz_${target}.cpp)
     target_link_libraries(fuzz_${target} PRIVATE windloads_nodes)
-    target_compile_definitions(fuzz_${target} PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
     target_compile_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endforeach()

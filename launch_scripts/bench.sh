@@ -19,7 +19,7 @@ steps=5000
 counts="1,2,4,8,16,32"
 per_process=1
 domain=70
-out="$here/out/bench"
+out=""
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
@@ -32,6 +32,7 @@ while (($#)); do
   esac
 done
 windloads_prepare
+out="${out:-$out_root/bench}"
 if ! command -v iox-roudi >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq iceoryx >/dev/null || echo "bench.sh: iceoryx not installable: no shared-memory figures" >&2
 fi

@@ -24,7 +24,7 @@ span_file=""
 structure="$here/config/structures/tsurumi_section.yaml"
 factors="0.9,0.95,0.98,1.02,1.05,1.1"
 seconds=70
-out="$here/out/flutter"
+out=""
 domain=0
 while (($#)); do
   case "$1" in
@@ -40,6 +40,7 @@ while (($#)); do
   esac
 done
 windloads_prepare
+out="${out:-$out_root/flutter}"
 mkdir -p "$out"
 if [[ -n "$span_file" ]]; then
   span_file="$(cd "$(dirname "$span_file")" && pwd)/$(basename "$span_file")"
@@ -103,4 +104,4 @@ YAML
   echo "U = $U m/s: damping $damping, frequency $frequency Hz"
   echo "$U,$damping,$frequency" >>"$out/time_domain.csv"
 done
-/usr/bin/python3 "$here/src/tools/plot_flutter.py" "$out" "$uf" "$column"
+/usr/bin/python3 "$plots/plot_flutter.py" "$out" "$uf" "$column"

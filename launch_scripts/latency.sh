@@ -16,7 +16,7 @@ source "$here/launch_scripts/lib.sh"
 steps=20000
 domain=40
 dds_config="$here/config/dds/loopback.xml"
-out="$here/out/latency"
+out=""
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
@@ -28,6 +28,7 @@ while (($#)); do
   esac
 done
 windloads_prepare
+out="${out:-$out_root/latency}"
 mkdir -p "$out"
 export CYCLONEDDS_URI="file://$dds_config"
 

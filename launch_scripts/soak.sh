@@ -9,7 +9,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
 source "$here/launch_scripts/lib.sh"
 steps=1000000
-out="$here/out/soak"
+out=""
 domain=80
 while (($#)); do
   case "$1" in
@@ -21,6 +21,7 @@ while (($#)); do
   esac
 done
 windloads_prepare
+out="${out:-$out_root/soak}"
 mkdir -p "$out"
 rss() {  # resident memory [kB] of every windloads process of this domain's run
   for p in $(pgrep -f "windloads-(section|motion|record) --span" || true); do

@@ -7,7 +7,8 @@
 #                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
 #                               [--wait-for-restart] [--secure DIR] [--sections-per-process K]
 #                               [--solver "ARGS"]
-#   --span FILE        span config (default config/spans/akashi_8.yaml)
+#   --span FILE        span config: a file, or a name (akashi_8, akashi_8_turbulent, or a span of
+#                      yours in $WINDLOADS_CONFIG_PATH/spans; default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
 #   --domain N         DDS domain id (default: the span's)
 #   --dds-config FILE  Cyclone DDS XML (default config/dds/loopback.xml)
@@ -28,7 +29,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
 source "$here/launch_scripts/lib.sh"
 span="$here/config/spans/akashi_8.yaml"
-out="$here/out/span"
+out=""
 dds_config="$here/config/dds/loopback.xml"
 domain=()
 motion_args=()
@@ -48,11 +49,12 @@ while (($#)); do
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
-    -h|--help) windloads_help 25; exit 0 ;;
+    -h|--help) windloads_help 26; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 windloads_prepare
+out="${out:-$out_root/span}"
 if [[ -n "$secure" ]]; then
   [[ -f "$secure/ca_cert.pem" ]] || { echo "span.sh: no security material in $secure (launch_scripts/make_certs.sh)" >&2; exit 2; }
   dds_config="$here/config/dds/secure.xml"
@@ -132,6 +134,6 @@ if ((motion_status != 0)); then
   exit "$motion_status"
 fi
 if ((plot)) && [[ -x /usr/bin/python3 ]]; then
-  /usr/bin/python3 "$here/src/tools/plot_span.py" "$out" || echo "span.sh: plot failed" >&2
+  /usr/bin/python3 "$plots/plot_span.py" "$out" || echo "span.sh: plot failed" >&2
 fi
 exit "$record_status"

@@ -17,7 +17,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
 source "$here/launch_scripts/lib.sh"
-out="$here/out/network_validation"
+out=""
 csv=""
 ks="0.2,0.5,1"
 schemes="exact,thesis"
@@ -34,6 +34,7 @@ while (($#)); do
   esac
 done
 windloads_prepare
+out="${out:-$out_root/network_validation}"
 csv="${csv:-$out/validation.csv}"
 runs="$out/runs"
 rm -rf "$runs"

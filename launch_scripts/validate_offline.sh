@@ -7,7 +7,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
 source "$here/launch_scripts/lib.sh"
-out="$here/out/validation"
+out=""
 args=()
 while (($#)); do
   case "$1" in
@@ -16,7 +16,8 @@ while (($#)); do
     *) args+=("$1"); shift ;;
   esac
 done
-"$here/launch_scripts/setup.sh"
+windloads_prepare
+out="${out:-$out_root/validation}"
 mkdir -p "$out"
-"$here/build/windloads-validate" --csv "$out/validation.csv" --plots "$out" "${args[@]}"
+"$bin/windloads-validate" --csv "$out/validation.csv" --plots "$out" "${args[@]}"
 echo "table: $out/validation.csv"

@@ -14,7 +14,7 @@ source "$here/launch_scripts/lib.sh"
 span="$here/config/spans/akashi_8_turbulent.yaml"
 wind=()
 duration=7200
-out="$here/out/wind_report"
+out=""
 while (($#)); do
   case "$1" in
     --span) span="$2"; shift 2 ;;
@@ -26,6 +26,7 @@ while (($#)); do
   esac
 done
 windloads_prepare
+out="${out:-$out_root/wind_report}"
 mkdir -p "$out"
 "$bin/windloads-gust" --span "$span" "${wind[@]}" --csv "$out" --duration "$duration"
-/usr/bin/python3 "$here/src/tools/plot_wind.py" "$out" | tee "$out/wind_statistics.txt"
+/usr/bin/python3 "$plots/plot_wind.py" "$out" | tee "$out/wind_statistics.txt"

@@ -18,8 +18,10 @@ add_executable(windloads-unit-tests
   unit/test_load_csv.cpp
   unit/test_args.cpp
   unit/test_modal_structure.cpp
-  unit/test_latency_histogram.cpp)
-target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_cli windloads_config windloads_fit windloads_wind windloads_structure GTest::gtest_main)
+  unit/test_latency_histogram.cpp
+  unit/test_search_path.cpp)
+target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_cli windloads_span_config windloads_fit windloads_wind
+                      windloads_structure GTest::gtest_main)
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -1,4 +1,4 @@
-#include "aero/exact_memory.hpp"
+#include "windloads/aero/exact_memory.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "aero/flutter_derivatives.hpp"
+#include "windloads/aero/flutter_derivatives.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "aero/indicial_function.hpp"
+#include "windloads/aero/indicial_function.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 
 namespace windloads::aero {
 

@@ -1,4 +1,4 @@
-#include "aero/static_coefficients.hpp"
+#include "windloads/aero/static_coefficients.hpp"
 
 #include <algorithm>
 #include <cmath>

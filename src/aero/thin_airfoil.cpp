@@ -1,4 +1,4 @@
-#include "aero/thin_airfoil.hpp"
+#include "windloads/aero/thin_airfoil.hpp"
 
 #include <cmath>
 

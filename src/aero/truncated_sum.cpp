@@ -1,4 +1,4 @@
-#include "aero/truncated_sum.hpp"
+#include "windloads/aero/truncated_sum.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "config/yaml_reader.hpp"
+#include "windloads/config/search_path.hpp"
 
 namespace windloads::cli {
 
@@ -128,6 +130,26 @@ std::vector<double> Args::positives(const std::string& option, const std::vector
     std::vector<double> v;
     for (const auto& item : list(option, {})) v.push_back(list_number(option, item, true));
     return v;
+}
+
+namespace {
+// One shell word, quoted for /bin/sh.
+std::string quoted(const std::string& word) {
+    std::string q = "'";
+    for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+}  // namespace
+
+void run_plot_script(const std::string& script, const std::vector<std::string>& arguments) {
+    const auto path = config::data_directory() / "plots" / script;
+    if (!std::filesystem::is_regular_file(path)) {
+        throw std::runtime_error(path.string() + ": no such plot script (is WINDLOADS_DATA_DIR right?)");
+    }
+    std::string command = "/usr/bin/python3 " + quoted(path.string());
+    for (const auto& a : arguments) command += " " + quoted(a);
+    std::fflush(nullptr);  // our lines before the script's
+    if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
 }
 
 int run_main(const char* name, const std::function<int()>& body) {

@@ -47,6 +47,10 @@ private:
     std::map<std::string, std::vector<std::string>> values_;
 };
 
+// Runs one of the shipped plot scripts (data_directory()/plots/SCRIPT) with Debian's
+// /usr/bin/python3 (numpy, matplotlib) and the arguments; throws std::runtime_error if it fails.
+void run_plot_script(const std::string& script, const std::vector<std::string>& arguments);
+
 // Runs an executable's body and turns errors into a one-line message and an exit code.
 int run_main(const char* name, const std::function<int()>& body);
 

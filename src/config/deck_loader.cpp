@@ -1,4 +1,7 @@
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
+
+#include "config/yaml_reader.hpp"
+#include "windloads/config/search_path.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -125,6 +128,10 @@ aero::DeckAerodynamics load_deck_file(const std::string& path) {
 
 aero::DeckAerodynamics load_deck_text(const std::string& yaml, const std::string& display_name) {
     return reading(display_name, [&] { return read_deck(parse_yaml_text(yaml, display_name), display_name); });
+}
+
+aero::DeckAerodynamics load_deck(const std::string& name_or_path) {
+    return load_deck_file(find_config(ConfigKind::deck, name_or_path).string());
 }
 
 }  // namespace windloads::config

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "aero/flutter_derivatives.hpp"
+#include "windloads/aero/flutter_derivatives.hpp"
 
 namespace windloads::config {
 

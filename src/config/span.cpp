@@ -6,7 +6,8 @@
 #include <set>
 #include <sstream>
 
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
+#include "windloads/config/search_path.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,12 +36,13 @@ motion::DegreeOfFreedom dof_of(const std::string& s) {
     return s == "heave" ? motion::DegreeOfFreedom::heave : motion::DegreeOfFreedom::alpha;
 }
 
-std::string resolve_deck(const std::string& span_file, const std::string& deck) {
-    const fs::path dir = fs::path(span_file).parent_path();
-    fs::path p = deck;
-    if (p.extension() != ".yaml" && p.filename() == p) p = dir / ".." / "decks" / (deck + ".yaml");
-    else if (p.is_relative()) p = dir / p;
-    return p.lexically_normal().string();
+// A config the span names by name or path (search_path.hpp); not found: the key's file:line error.
+std::string resolve(MapReader& m, const YAML::Node& value, const std::string& key, ConfigKind kind) {
+    try {
+        return find_config(kind, value.Scalar(), m.file()).string();
+    } catch (const ConfigError& e) {
+        m.fail(value, key, e.what());
+    }
 }
 
 SectionConfig read_section(const YAML::Node& node, const std::string& file, std::size_t index) {
@@ -53,7 +55,7 @@ SectionConfig read_section(const YAML::Node& node, const std::string& file, std:
     s.y = m.number("y");
     const YAML::Node deck = m.required("deck");
     if (!deck.IsScalar()) m.fail(deck, "deck", "expected a deck name or file");
-    s.deck_file = resolve_deck(file, deck.Scalar());
+    s.deck_file = resolve(m, deck, "deck", ConfigKind::deck);
     try {
         s.deck = load_deck_file(s.deck_file);
     } catch (const ConfigError& e) {
@@ -123,11 +125,7 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
         if (g.has("wind")) {
             const YAML::Node wind = g.required("wind");
             if (!wind.IsScalar()) g.fail(wind, "wind", "expected a wind config file");
-            fs::path p = wind.Scalar();
-            if (p.extension() != ".yaml" && p.filename() == p) p = fs::path(path).parent_path() / ".." / "wind" / (wind.Scalar() + ".yaml");
-            else if (p.is_relative()) p = fs::path(path).parent_path() / p;
-            span.wind_file = p.lexically_normal().string();
-            if (!fs::exists(span.wind_file)) g.fail(wind, "wind", span.wind_file + ": no such file");
+            span.wind_file = resolve(g, wind, "wind", ConfigKind::wind);
         } else if (span.gust_from_dds) {
             g.fail(YAML::Node(), "", "source dds needs 'wind': the wind config of the gust node");
         }
@@ -285,6 +283,10 @@ motion::MotionTable load_motion_csv(const std::string& path) {
 
 SpanConfig load_span_file(const std::string& path) {
     return reading(path, [&] { return load_span_file_unguarded(path); });
+}
+
+SpanConfig load_span(const std::string& name_or_path) {
+    return load_span_file(find_config(ConfigKind::span, name_or_path).string());
 }
 
 }  // namespace windloads::config

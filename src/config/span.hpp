@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 #include "config/yaml_reader.hpp"
 #include "motion/forced_motion.hpp"
 
@@ -81,8 +81,11 @@ struct SpanConfig {
     const SectionConfig* section(int id) const;
 };
 
-// Throws ConfigError naming file, line and key.
+// Throws ConfigError naming file, line and key.  Decks and the wind config are names or paths
+// (windloads/config/search_path.hpp).
 SpanConfig load_span_file(const std::string& path);
+// A span by name (looked up as find_config says) or by path.
+SpanConfig load_span(const std::string& name_or_path);
 
 // The model parameters of one section of the span.
 aero::SectionParameters section_parameters(const SpanConfig& span, const SectionConfig& section);

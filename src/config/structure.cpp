@@ -4,6 +4,7 @@
 
 #include "config/span.hpp"
 #include "config/yaml_reader.hpp"
+#include "windloads/config/search_path.hpp"
 
 namespace windloads::config {
 
@@ -89,6 +90,10 @@ double shape_at(const ModeConfig& m, const std::vector<double>& values, double y
 
 StructureConfig load_structure_file(const std::string& path) {
     return reading(path, [&] { return load_unguarded(path); });
+}
+
+StructureConfig load_structure(const std::string& name_or_path) {
+    return load_structure_file(find_config(ConfigKind::structure, name_or_path).string());
 }
 
 structure::ModalStructure span_structure(const StructureConfig& c, const SpanConfig& span) {

@@ -34,6 +34,8 @@ struct StructureConfig {
 
 // Throws ConfigError naming file, line and key.
 StructureConfig load_structure_file(const std::string& path);
+// A structure by name (looked up as windloads/config/search_path.hpp says) or by path.
+StructureConfig load_structure(const std::string& name_or_path);
 
 // The structure of a span: its modes sampled at the sections' y, forces through their influence
 // lengths, generalized masses lumped at the sections (unless given); for the section kind, every

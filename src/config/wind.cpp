@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "windloads/config/search_path.hpp"
+
 namespace windloads::config {
 
 namespace {
@@ -64,6 +66,10 @@ std::vector<wind::FieldPoint> field_points(const SpanConfig& span) {
 
 WindConfig load_wind_file(const std::string& path) {
     return reading(path, [&] { return load_wind_file_unguarded(path); });
+}
+
+WindConfig load_wind(const std::string& name_or_path) {
+    return load_wind_file(find_config(ConfigKind::wind, name_or_path).string());
 }
 
 }  // namespace windloads::config

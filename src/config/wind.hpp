@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "config/span.hpp"
-#include "wind/turbulence_field.hpp"
+#include "windloads/wind/turbulence_field.hpp"
 
 namespace windloads::config {
 
@@ -20,6 +20,8 @@ struct WindConfig {
 
 // Throws ConfigError naming file, line and key.
 WindConfig load_wind_file(const std::string& path);
+// A wind config by name (looked up as windloads/config/search_path.hpp says) or by path.
+WindConfig load_wind(const std::string& name_or_path);
 
 // The span's sections as points of the field, in the span's order.
 std::vector<wind::FieldPoint> field_points(const SpanConfig& span);

@@ -8,13 +8,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-namespace windloads::config {
+#include "windloads/config/config_error.hpp"
 
-// A configuration error; what() reads "FILE:LINE: KEY: problem".
-class ConfigError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
+namespace windloads::config {
 
 // Parses a whole document; a syntax error becomes a ConfigError with its line.
 YAML::Node parse_yaml_file(const std::string& path);

@@ -5,7 +5,10 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <filesystem>
 #include <thread>
+
+#include "windloads/config/search_path.hpp"
 
 namespace windloads::dds {
 
@@ -102,9 +105,11 @@ int ShutdownSignal::signal_number() const { return impl_->received; }
 
 void select_configuration(const std::string& file) {
     if (!file.empty()) {
-        setenv("CYCLONEDDS_URI", ("file://" + file).c_str(), 1);
+        const auto path = std::filesystem::absolute(config::find_config(config::ConfigKind::dds, file));
+        setenv("CYCLONEDDS_URI", ("file://" + path.string()).c_str(), 1);
     } else if (std::getenv("CYCLONEDDS_URI") == nullptr) {
-        setenv("CYCLONEDDS_URI", "file://" WINDLOADS_CONFIG_DIR "/dds/loopback.xml", 1);
+        const auto path = config::find_config(config::ConfigKind::dds, "loopback");
+        setenv("CYCLONEDDS_URI", ("file://" + std::filesystem::absolute(path).string()).c_str(), 1);
     }
 }
 

@@ -154,8 +154,9 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-// Selects the Cyclone DDS configuration: the file given, else $CYCLONEDDS_URI as set, else the
-// project's loopback configuration.
+// Selects the Cyclone DDS configuration: the file given (a path, or a name such as "shm" looked
+// up as windloads/config/search_path.hpp says), else $CYCLONEDDS_URI as set, else the shipped
+// loopback configuration.  Throws config::ConfigError for a name or file that is not there.
 void select_configuration(const std::string& file);
 
 }  // namespace windloads::dds

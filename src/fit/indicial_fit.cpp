@@ -1,4 +1,4 @@
-#include "fit/indicial_fit.hpp"
+#include "windloads/fit/indicial_fit.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -32,7 +32,7 @@ NodeContext::NodeContext(const config::SpanConfig& span, int domain, dds::Shutdo
 
 config::SpanConfig load_span(const Args& args) {
     dds::select_configuration(args.value("--dds-config"));
-    return config::load_span_file(args.required("--span"));
+    return config::load_span(args.required("--span"));
 }
 
 int domain_of(const Args& args, const config::SpanConfig& span) {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 #include "cli/args.hpp"
 #include "config/span.hpp"
 #include "dds/entity.hpp"

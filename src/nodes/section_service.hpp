@@ -19,7 +19,7 @@
 #include <optional>
 #include <vector>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 #include "windloads.h"
 
 namespace windloads::nodes {

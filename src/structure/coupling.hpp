@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 #include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
 

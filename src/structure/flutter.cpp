@@ -5,7 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "aero/flutter_derivatives.hpp"
+#include "windloads/aero/flutter_derivatives.hpp"
 
 namespace windloads::structure {
 

@@ -12,7 +12,7 @@
 
 #include <vector>
 
-#include "aero/deck.hpp"
+#include "windloads/aero/deck.hpp"
 #include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
 

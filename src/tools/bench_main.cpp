@@ -14,9 +14,9 @@
 #include <vector>
 #include <string>
 
-#include "aero/section_model.hpp"
-#include "config/deck_loader.hpp"
-#include "wind/turbulence_field.hpp"
+#include "windloads/aero/section_model.hpp"
+#include "windloads/config/deck_loader.hpp"
+#include "windloads/wind/turbulence_field.hpp"
 
 using namespace windloads;
 
@@ -29,7 +29,7 @@ constexpr double kStep = 0.01;
 
 aero::SectionModel make_model(aero::MemoryScheme scheme, aero::KernelEvaluation kernel) {
     aero::SectionParameters p;
-    p.deck = config::load_deck_file(std::string(WINDLOADS_CONFIG_DIR) + "/decks/akashi.yaml");
+    p.deck = config::load_deck("akashi");
     p.mean_wind_speed = kStep * p.deck.width / (2.0 * kTimeStep);
     p.scheme = scheme;
     p.thesis.step = 0.01;

@@ -7,9 +7,10 @@
 #include <sstream>
 
 #include "cli/args.hpp"
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
+#include "windloads/config/search_path.hpp"
 #include "config/flutter_csv.hpp"
-#include "fit/indicial_fit.hpp"
+#include "windloads/fit/indicial_fit.hpp"
 
 using namespace windloads;
 namespace fs = std::filesystem;
@@ -60,9 +61,8 @@ std::string yaml_list(const aero::IndicialFunction& f, bool b) {
 }
 
 int write_derivatives_of(const cli::Args& args) {
-    fs::path path = args.value("--derivatives-of");
-    if (path.extension() != ".yaml" && !fs::exists(path)) path = fs::path(WINDLOADS_CONFIG_DIR) / "decks" / (path.string() + ".yaml");
-    const auto deck = config::load_deck_file(path.string());
+    const std::string deck_value = args.value("--derivatives-of");
+    const auto deck = config::load_deck(deck_value);
     std::vector<double> ks;
     if (args.has("--k")) {
         ks = args.positives("--k", {});
@@ -71,7 +71,8 @@ int write_derivatives_of(const cli::Args& args) {
     }
     std::vector<aero::FlutterDerivatives> rows;
     for (double k : ks) rows.push_back(aero::equivalent_flutter_derivatives(deck, k));
-    config::write_flutter_csv(args.required("--out"), rows, "equivalent flutter derivatives of " + deck.name + " (" + path.string() + ")");
+    config::write_flutter_csv(args.required("--out"), rows, "equivalent flutter derivatives of " + deck.name + " (deck " +
+                                                              fs::path(deck_value).filename().string() + ")");
     return cli::kExitOk;
 }
 
@@ -107,9 +108,7 @@ void write_plots(const fs::path& dir, const std::vector<aero::FlutterDerivatives
     }
     d.close();
     f.close();
-    std::fflush(nullptr);
-    const std::string command = std::string("/usr/bin/python3 '") + WINDLOADS_FIT_PLOT_SCRIPT + "' '" + dir.string() + "' '" + name + "'";
-    if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
+    cli::run_plot_script("plot_fit.py", {dir.string(), name});
 }
 
 int run(int argc, char** argv) {
@@ -130,7 +129,7 @@ int run(int argc, char** argv) {
         terms = static_cast<int>(args.integer("--terms", 0));
         if (terms < 1 || terms > 4) throw cli::UsageError("--terms: expected 1..4 or auto");
     }
-    const auto measured = config::load_flutter_csv(file);
+    const auto measured = config::load_flutter_csv(config::find_config(config::ConfigKind::flutter, file).string());
     fit::DeckFit fitted;
     try {
         fitted = fit::fit_deck(measured, lift_slope, moment_slope, terms);

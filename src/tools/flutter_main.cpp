@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "cli/args.hpp"
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
 #include "config/span.hpp"
 #include "config/structure.hpp"
 #include "structure/flutter.hpp"
@@ -43,14 +43,6 @@ Options:
 Notes: the derivatives come from indicial functions fitted over a band of k; outside it (very
 low speeds: high k) their extrapolation can give negative heave damping that no test measured.
 )";
-
-aero::DeckAerodynamics load_deck(const std::string& name) {
-    std::string path = name;
-    if (path.find('/') == std::string::npos && path.find(".yaml") == std::string::npos) {
-        path = std::string(WINDLOADS_CONFIG_DIR) + "/decks/" + name + ".yaml";
-    }
-    return config::load_deck_file(path);
-}
 
 int decay(const cli::Args& args) {
     const std::string file = args.value("--decay");
@@ -91,11 +83,11 @@ int run(int argc, char** argv) {
                           "--column", "--skip"},
                          {});
     if (args.has("--decay")) return decay(args);
-    const auto structure_file = config::load_structure_file(args.required("--structure"));
+    const auto structure_file = config::load_structure(args.required("--structure"));
     structure::AeroelasticSpan system;
     double width = 0.0;  // of the first section's deck, for the reduced frequency printed
     if (args.has("--span")) {
-        const auto span = config::load_span_file(args.value("--span"));
+        const auto span = config::load_span(args.value("--span"));
         system.structure = config::span_structure(structure_file, span);
         for (const auto& sec : span.sections) {
             system.decks.push_back(sec.deck);
@@ -106,7 +98,7 @@ int run(int argc, char** argv) {
         if (structure_file.modal()) {
             throw cli::UsageError(structure_file.file + ": a modal structure needs --span (its sections' positions and decks)");
         }
-        system = structure::section_span(*structure_file.section, load_deck(args.required("--deck")), args.number("--air-density", 1.225));
+        system = structure::section_span(*structure_file.section, config::load_deck(args.required("--deck")), args.number("--air-density", 1.225));
     }
     width = system.decks.front().width;
     const double lo = args.number("--speed-min", 5.0), hi = args.number("--speed-max", 300.0);

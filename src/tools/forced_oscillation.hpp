@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 
 namespace windloads::tools {
 

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "aero/section_model.hpp"
+#include "windloads/aero/section_model.hpp"
 
 namespace windloads::tools {
 

@@ -81,8 +81,8 @@ int run(int argc, char** argv) {
                          {"--span", "--structure", "--coupling", "--tolerance", "--steps", "--initial-pitch", "--initial-heave", "--initial-modes",
                           "--integrator", "--rho-inf", "--out", "--timeout", "--domain", "--dds-config"},
                          {"--in-process"});
-    const auto span = config::load_span_file(args.required("--span"));
-    const auto structure = config::load_structure_file(args.required("--structure"));
+    const auto span = config::load_span(args.required("--span"));
+    const auto structure = config::load_structure(args.required("--structure"));
     structure::CouplingSettings settings;
     const std::string mode = args.value("--coupling", "implicit");
     if (mode == "explicit") settings.scheme = structure::Coupling::explicit_staggered;

@@ -13,7 +13,8 @@
 #include <unistd.h>
 
 #include "cli/args.hpp"
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
+#include "windloads/config/search_path.hpp"
 #include "tools/forced_oscillation.hpp"
 #include "tools/published_results.hpp"
 #include "tools/span_records.hpp"
@@ -112,10 +113,7 @@ struct NamedDeck {
 };
 
 NamedDeck load(const std::string& name_or_path) {
-    fs::path path = name_or_path;
-    if (path.extension() != ".yaml" && !fs::exists(path)) {
-        path = fs::path(WINDLOADS_CONFIG_DIR) / "decks" / (name_or_path + ".yaml");
-    }
+    const fs::path path = config::find_config(config::ConfigKind::deck, name_or_path);
     return {path.stem().string(), config::load_deck_file(path.string()), fs::absolute(path).string()};
 }
 
@@ -269,10 +267,7 @@ void write_plots(const std::vector<NamedDeck>& decks, const Options& o, const st
     points.close();
     curves.close();
     history.close();
-    const std::string command = std::string("/usr/bin/python3 '") + WINDLOADS_PLOT_SCRIPT + "' '" + o.plots + "' '" +
-                                decks.front().deck.name + "'";
-    std::fflush(nullptr);  // our table before the script's lines
-    if (std::system(command.c_str()) != 0) throw std::runtime_error("the plot script failed: " + command);
+    cli::run_plot_script("plot_validation.py", {o.plots, decks.front().deck.name});
 }
 
 // The in-process k sweep behind the plots, on a grid like the thesis' figures.

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "wind/gust_buffer.hpp"
-#include "wind/turbulence_field.hpp"
+#include "windloads/wind/turbulence_field.hpp"
 
 namespace windloads::wind {
 

@@ -1,4 +1,4 @@
-#include "wind/spectra.hpp"
+#include "windloads/wind/spectra.hpp"
 
 #include <cmath>
 

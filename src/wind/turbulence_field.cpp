@@ -1,4 +1,4 @@
-#include "wind/turbulence_field.hpp"
+#include "windloads/wind/turbulence_field.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
 #include "nodes/section_service.hpp"
 
 namespace {

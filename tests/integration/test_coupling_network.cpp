@@ -8,7 +8,7 @@
 #include <sstream>
 #include <fstream>
 
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
 #include "config/span.hpp"
 #include "config/structure.hpp"
 #include "process.hpp"

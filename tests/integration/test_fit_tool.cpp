@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "config/deck_loader.hpp"
+#include "windloads/config/deck_loader.hpp"
 #include "process.hpp"
 
 namespace fs = std::filesystem;
@@ -81,4 +81,19 @@ TEST(FitTool, BadInputNamesRowAndColumn) {
               2);
     EXPECT_NE(test_support::read_text(d / "few.log").find("3 frequencies cannot determine 4 terms"), std::string::npos)
         << test_support::read_text(d / "few.log");
+}
+
+// A generated file names the deck, not the folders of the machine that wrote it: a config made
+// here and shipped must not carry this checkout's path.
+TEST(FitTool, GeneratedDerivativesCarryNoAbsolutePath) {
+    Dir d;
+    const std::string deck = WINDLOADS_CONFIG_DIR "/decks/tsurumi.yaml";
+    ASSERT_EQ(run({kFit, "--derivatives-of", deck, "--out", d / "fd.csv"}, d / "of.log"), 0) << test_support::read_text(d / "of.log");
+    const std::string text = test_support::read_text(d / "fd.csv");
+    EXPECT_EQ(text.find(WINDLOADS_CONFIG_DIR), std::string::npos) << text.substr(0, 200);
+    EXPECT_EQ(text.find('/'), std::string::npos) << text.substr(0, 200);
+    EXPECT_NE(text.find("(deck tsurumi.yaml)"), std::string::npos) << text.substr(0, 200);
+    // The shipped example was made the same way.
+    const std::string shipped = test_support::read_text(WINDLOADS_CONFIG_DIR "/flutter/akashi_equivalent.csv");
+    EXPECT_EQ(shipped.find('/'), std::string::npos) << shipped.substr(0, 200);
 }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "aero/exact_memory.hpp"
+#include "windloads/aero/exact_memory.hpp"
 #include "test_support.hpp"
 
 using namespace windloads;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "aero/flutter_derivatives.hpp"
+#include "windloads/aero/flutter_derivatives.hpp"
 #include "test_support.hpp"
 #include "tools/forced_oscillation.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "aero/thin_airfoil.hpp"
+#include "windloads/aero/thin_airfoil.hpp"
 #include "test_support.hpp"
 #include "tools/forced_oscillation.hpp"
 

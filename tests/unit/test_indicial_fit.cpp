@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include "aero/thin_airfoil.hpp"
-#include "fit/indicial_fit.hpp"
+#include "windloads/aero/thin_airfoil.hpp"
+#include "windloads/fit/indicial_fit.hpp"
 #include "test_support.hpp"
 
 using namespace windloads;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "aero/indicial_function.hpp"
+#include "windloads/aero/indicial_function.hpp"
 
 using windloads::aero::IndicialFunction;
 

@@ -82,7 +82,7 @@ TEST(SpanConfig, ErrorsNameFileLineAndKey) {
     const auto missing_deck = error_of(base().replace(base().find(WINDLOADS_CONFIG_DIR "/decks/akashi.yaml"),
                                                       std::string(WINDLOADS_CONFIG_DIR "/decks/akashi.yaml").size(),
                                                       "/nonexistent/deck.yaml"));
-    EXPECT_NE(missing_deck.find("bad.yaml:6: sections[0].deck: /nonexistent/deck.yaml: cannot open"), std::string::npos)
+    EXPECT_NE(missing_deck.find("bad.yaml:6: sections[0].deck: /nonexistent/deck.yaml: no such file"), std::string::npos)
         << missing_deck;
     EXPECT_NE(error_of(base().replace(base().find("steps: 100"), 10, "steps: 1.5")).find("steps: expected a whole number"),
               std::string::npos);

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "aero/static_coefficients.hpp"
+#include "windloads/aero/static_coefficients.hpp"
 
 using windloads::aero::CoefficientCurve;
 using windloads::aero::StaticCoefficients;

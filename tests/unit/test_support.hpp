@@ -8,8 +8,8 @@
 
 #include <unistd.h>
 
-#include "aero/section_model.hpp"
-#include "config/deck_loader.hpp"
+#include "windloads/aero/section_model.hpp"
+#include "windloads/config/deck_loader.hpp"
 
 namespace windloads::test_support {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "aero/truncated_sum.hpp"
+#include "windloads/aero/truncated_sum.hpp"
 #include "test_support.hpp"
 
 using namespace windloads;

@@ -6,7 +6,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include "wind/gust_buffer.hpp"
-#include "wind/turbulence_field.hpp"
+#include "windloads/wind/turbulence_field.hpp"
 
 using namespace windloads::wind;
 

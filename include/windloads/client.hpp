@@ -28,6 +28,13 @@
 #include <string>
 #include <vector>
 
+// What libwindloads_client exports: this API and nothing of the DDS layer inside it.
+#if defined(__GNUC__)
+#define WINDLOADS_CLIENT_API __attribute__((visibility("default")))
+#else
+#define WINDLOADS_CLIENT_API
+#endif
+
 namespace windloads {
 
 struct SectionMotion {
@@ -37,7 +44,7 @@ struct SectionMotion {
     double alphadot = 0.0;  // [rad/s]
 };
 
-struct SectionLoad {
+struct WINDLOADS_CLIENT_API SectionLoad {
     double drag = 0.0;    // [N/m], downwind
     double lift = 0.0;    // [N/m], positive down
     double moment = 0.0;  // [N m/m], nose-up
@@ -48,7 +55,9 @@ struct SectionLoad {
 
 struct ClientOptions {
     int domain = 0;
-    std::string dds_config;  // empty: $CYCLONEDDS_URI, else the project's config/dds/loopback.xml
+    // A Cyclone XML file, or a name ("loopback", "shm", a file of yours in $WINDLOADS_CONFIG_PATH/dds);
+    // empty: $CYCLONEDDS_URI, else the shipped loopback configuration.
+    std::string dds_config;
     std::string motion_topic = "windloads_motion";
     std::string load_topic = "windloads_load";
     std::string heartbeat_topic = "windloads_heartbeat";
@@ -56,7 +65,7 @@ struct ClientOptions {
     double resend_interval = 1.0;   // [s]
 };
 
-class ClientTimeout : public std::runtime_error {
+class WINDLOADS_CLIENT_API ClientTimeout : public std::runtime_error {
 public:
     ClientTimeout(const std::string& what, std::vector<int> silent) : std::runtime_error(what), silent_(std::move(silent)) {}
     const std::vector<int>& silent_sections() const { return silent_; }
@@ -65,7 +74,7 @@ private:
     std::vector<int> silent_;
 };
 
-class Client {
+class WINDLOADS_CLIENT_API Client {
 public:
     explicit Client(std::vector<int> sections, ClientOptions options = {});
     ~Client();

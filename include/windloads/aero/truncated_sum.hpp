@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "aero/indicial_function.hpp"
+#include "windloads/aero/indicial_function.hpp"
 
 namespace windloads::aero {
 

@@ -12,7 +12,7 @@
 #include <array>
 #include <complex>
 
-#include "aero/deck.hpp"
+#include "windloads/aero/deck.hpp"
 
 namespace windloads::aero {
 

@@ -37,7 +37,7 @@
 
 #include <array>
 
-#include "aero/indicial_function.hpp"
+#include "windloads/aero/indicial_function.hpp"
 
 namespace windloads::aero {
 

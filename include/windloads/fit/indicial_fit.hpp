@@ -7,8 +7,8 @@
 #include <complex>
 #include <vector>
 
-#include "aero/flutter_derivatives.hpp"
-#include "aero/indicial_function.hpp"
+#include "windloads/aero/flutter_derivatives.hpp"
+#include "windloads/aero/indicial_function.hpp"
 
 namespace windloads::fit {
 

@@ -27,7 +27,7 @@
 #include <map>
 #include <vector>
 
-#include "wind/spectra.hpp"
+#include "windloads/wind/spectra.hpp"
 
 namespace windloads::wind {
 

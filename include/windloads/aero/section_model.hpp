@@ -20,9 +20,9 @@
 #include <array>
 #include <cstdint>
 
-#include "aero/deck.hpp"
-#include "aero/exact_memory.hpp"
-#include "aero/truncated_sum.hpp"
+#include "windloads/aero/deck.hpp"
+#include "windloads/aero/exact_memory.hpp"
+#include "windloads/aero/truncated_sum.hpp"
 
 namespace windloads::aero {
 

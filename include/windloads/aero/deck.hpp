@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include "aero/indicial_function.hpp"
-#include "aero/static_coefficients.hpp"
+#include "windloads/aero/indicial_function.hpp"
+#include "windloads/aero/static_coefficients.hpp"
 
 namespace windloads::aero {
 

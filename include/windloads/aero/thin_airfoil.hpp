@@ -3,7 +3,7 @@
 
 #include <complex>
 
-#include "aero/indicial_function.hpp"
+#include "windloads/aero/indicial_function.hpp"
 
 namespace windloads::aero {
 

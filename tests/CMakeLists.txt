@@ -38,3 +38,10 @@ add_dependencies(windloads-integration-tests windloads-section windloads-motion 
                  windloads-validate windloads-bench windloads-fit windloads-gust
                  windloads-solver windloads-flutter windloads-client-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)
+
+# windloads used from outside: installed, moved, found by a CMake project and by pkg-config
+# (tests/install/test_install.py, pytest; Debian's python3-pytest).
+add_test(NAME Install.OutOfTreeConsumers
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.py)
+set_tests_properties(Install.OutOfTreeConsumers PROPERTIES ENVIRONMENT "WINDLOADS_BUILD_DIR=${PROJECT_BINARY_DIR}"
+                     TIMEOUT 900 LABELS integration)

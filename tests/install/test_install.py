@@ -1,0 +1,201 @@
+"""windloads used as someone outside this repository uses it: installed to a prefix, that prefix
+moved elsewhere, a CMake project with find_package(windloads), a Makefile with pkg-config, and a
+span file of the user's own naming shipped decks by name, against real section processes.
+
+Run by ctest (tests/CMakeLists.txt) with WINDLOADS_BUILD_DIR set; DDS domains 130-139.
+"""
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import pytest
+
+BUILD = Path(os.environ["WINDLOADS_BUILD_DIR"])
+HERE = Path(__file__).resolve().parent
+SOURCE = HERE.parents[1]
+
+
+def run(argv, log, timeout=300, **kw):
+    """Runs a command to its end (a timeout kills it), output to the log file; returns the status."""
+    with open(log, "w") as out:
+        p = subprocess.Popen([str(a) for a in argv], stdout=out, stderr=subprocess.STDOUT, **kw)
+        try:
+            return p.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+            return -9
+
+
+class Nodes:
+    """Processes started for one test, killed by pid at its end whatever happens."""
+
+    def __init__(self):
+        self.procs = []
+
+    def start(self, argv, log, **kw):
+        out = open(log, "w")
+        p = subprocess.Popen([str(a) for a in argv], stdout=out, stderr=subprocess.STDOUT, **kw)
+        self.procs.append((p, out))
+        return p
+
+    def stop(self):
+        for p, out in self.procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+            out.close()
+
+
+@pytest.fixture
+def nodes():
+    n = Nodes()
+    yield n
+    n.stop()
+
+
+@pytest.fixture(scope="module")
+def moved_prefix():
+    """The build installed to one prefix, then moved to another: nothing may point back."""
+    top = Path(tempfile.mkdtemp(prefix="windloads_install_"))
+    first, moved = top / "first", top / "elsewhere" / "windloads"
+    status = run(["cmake", "--install", BUILD, "--prefix", first], top / "install.log")
+    assert status == 0, (top / "install.log").read_text()
+    moved.parent.mkdir()
+    shutil.move(str(first), str(moved))
+    yield moved
+    shutil.rmtree(top, ignore_errors=True)
+
+
+def clean_env(prefix, **more):
+    """An environment with nothing of the build tree in it: the prefix's bin on PATH."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("WINDLOADS_", "CYCLONEDDS_"))}
+    env["PATH"] = f"{prefix / 'bin'}:{env.get('PATH', '/usr/bin:/bin')}"
+    env.update(more)
+    return env
+
+
+def users_span(folder, domain, steps):
+    """A span of the user's own, in their folder, naming the shipped deck by name."""
+    span = folder / "my_span.yaml"
+    span.write_text(
+        "name: my span\n"
+        f"dds: {{domain_id: {domain}}}\n"
+        f"time_step: 0.01\nsteps: {steps}\n"
+        "motion: {kind: harmonic, dof: alpha, amplitude: 0.02, frequency_hz: 0.2}\n"
+        "sections:\n"
+        "  - {id: 1, y: 0, deck: akashi, influence_length: 100, mean_wind_speed: 40}\n")
+    return span
+
+
+def test_nothing_installed_points_back_at_the_build_or_source_tree(moved_prefix):
+    for path in moved_prefix.rglob("*"):
+        if path.is_symlink() or not path.is_file():
+            continue
+        data = path.read_bytes()
+        if data[:4] == b"\x7fELF":
+            dynamic = subprocess.run(["readelf", "-d", path], capture_output=True, text=True).stdout
+            for line in dynamic.splitlines():
+                if "RUNPATH" in line or "RPATH" in line:
+                    assert "$ORIGIN" in line and str(BUILD) not in line, f"{path}: {line}"
+        else:
+            for tree in (str(BUILD), str(SOURCE)):
+                assert tree.encode() not in data, f"{path} names {tree}"
+    for header in ("client.hpp", "client.h", "aero/section_model.hpp", "config/search_path.hpp", "version.hpp"):
+        assert (moved_prefix / "include/windloads" / header).is_file(), header
+    assert not (moved_prefix / "include/windloads/dds").exists()  # the DDS layer stays private
+    assert (moved_prefix / "share/windloads/config/decks/akashi.yaml").is_file()
+    assert (moved_prefix / "share/windloads/idl/windloads.idl").is_file()
+    sonames = subprocess.run(["readelf", "-d", moved_prefix / "lib/libwindloads_client.so"],
+                             capture_output=True, text=True).stdout
+    assert "libwindloads_client.so.0.2" in sonames
+
+
+@pytest.fixture(scope="module")
+def cmake_solver(moved_prefix):
+    """cmake_consumer/ configured with find_package(windloads) against the moved prefix, built."""
+    build = moved_prefix.parent / "cmake_consumer"
+    env = clean_env(moved_prefix)
+    log = build.parent / "cmake_consumer.log"
+    assert run(["cmake", "-S", HERE / "cmake_consumer", "-B", build, f"-DCMAKE_PREFIX_PATH={moved_prefix}"],
+               log, env=env) == 0, log.read_text()
+    assert run(["cmake", "--build", build, "-j2"], log, env=env) == 0, log.read_text()
+    return build / "bridge_solver"
+
+
+def drive_section(nodes, prefix, folder, domain, steps, program):
+    """Starts section 1 of the user's span (in folder, on domain) from the prefix, runs the
+    program against it; returns the loads it wrote."""
+    folder.mkdir(exist_ok=True)
+    span = users_span(folder, domain, steps)
+    env = clean_env(prefix)
+    section = nodes.start(["windloads-section", "--span", span, "--section", "1"], folder / "section.log",
+                          env=env, cwd=folder)
+    out = folder / "loads.csv"
+    status = run(program + [out], folder / "solver.log", timeout=180, env=env, cwd=folder)
+    assert status == 0, (folder / "solver.log").read_text() + (folder / "section.log").read_text()
+    assert section.wait(timeout=60) == 0, (folder / "section.log").read_text()  # it ends when the solver does
+    lines = out.read_text().splitlines()
+    assert len(lines) == steps + 1
+    return lines
+
+
+def test_a_cmake_project_finds_the_package_and_its_solver_matches_the_model(moved_prefix, cmake_solver, nodes, tmp_path):
+    drive_section(nodes, moved_prefix, tmp_path, 131, 300, [cmake_solver, 131, 300, 40.0, 100.0])
+    report = (tmp_path / "solver.log").read_text()
+    assert "largest relative difference from the in-process model" in report, report  # <= 1e-12, else exit 1
+
+
+def test_a_makefile_with_pkg_config_builds_a_c_solver_that_gets_the_same_loads(moved_prefix, cmake_solver, nodes,
+                                                                                tmp_path):
+    work = tmp_path / "c"
+    shutil.copytree(HERE / "pkgconfig_consumer", work)
+    env = clean_env(moved_prefix, PKG_CONFIG_PATH=str(moved_prefix / "lib/pkgconfig"))
+    flags = subprocess.run(["pkg-config", "--cflags", "--libs", "windloads-client"], env=env, capture_output=True,
+                           text=True)
+    assert flags.returncode == 0, flags.stderr
+    words = flags.stdout.split()
+    assert "-lwindloads_client_c" in words, flags.stdout
+    # Relocatable: the .pc file finds its prefix from its own folder (${pcfiledir}).
+    assert [Path(w[2:]).resolve() for w in words if w.startswith("-I")] == [moved_prefix / "include"], flags.stdout
+    assert [Path(w[2:]).resolve() for w in words if w.startswith("-L")] == [moved_prefix / "lib"], flags.stdout
+    assert run(["make", "-C", work], tmp_path / "make.log", env=env) == 0, (tmp_path / "make.log").read_text()
+
+    from_c = drive_section(nodes, moved_prefix, tmp_path / "c_run", 132, 200, [work / "pitch_solver", 132, 200])
+    from_cpp = drive_section(nodes, moved_prefix, tmp_path / "cpp_run", 133, 200, [cmake_solver, 133, 200, 40.0, 100.0])
+    assert from_c == from_cpp  # bit for bit: the same section, the same motions; the C++ one checked the model
+
+
+def test_the_moved_tree_runs_a_span_by_name_from_a_users_folder(moved_prefix, tmp_path):
+    span_script = moved_prefix / "share/windloads/launch_scripts/span.sh"
+    env = clean_env(moved_prefix)
+    log = tmp_path / "span.log"
+    status = run([span_script, "--span", "akashi_8", "--steps", 200, "--domain", 134, "--no-plot"], log,
+                 timeout=300, env=env, cwd=tmp_path)
+    text = log.read_text()
+    assert status == 0, text
+    for i in range(1, 9):
+        rows = (tmp_path / "out/span" / f"section_{i}.csv").read_text().splitlines()
+        assert len([r for r in rows if r and not r.startswith("#")]) == 201, f"section {i}"  # header + 200 steps
+    assert "record complete" in text, text
+
+
+def test_the_issue_report_a_copied_span_file_runs_outside_the_repository(moved_prefix, tmp_path):
+    # cp config/spans/akashi_8.yaml ~/my_span.yaml; windloads-section --span ~/my_span.yaml --section 1
+    mine = tmp_path / "my_span.yaml"
+    shutil.copy(moved_prefix / "share/windloads/config/spans/akashi_8.yaml", mine)
+    env = clean_env(moved_prefix)
+    sections = subprocess.run(["windloads-motion", "--span", mine, "--list-sections"], env=env, cwd="/",
+                              capture_output=True, text=True, timeout=60)
+    assert sections.returncode == 0, sections.stderr
+    assert sections.stdout.split() == [str(i) for i in range(1, 9)]
+    missing = subprocess.run(["windloads-section", "--span", tmp_path / "nothing.yaml", "--section", "1"], env=env,
+                             capture_output=True, text=True, timeout=60)
+    assert missing.returncode == 2 and "nothing.yaml: no such file" in missing.stderr, missing.stderr
+    unknown = subprocess.run(["windloads-motion", "--span", "no_such_span", "--list-sections"], env=env, cwd=tmp_path,
+                             capture_output=True, text=True, timeout=60)
+    assert unknown.returncode == 2, unknown.stderr
+    assert "no span named 'no_such_span' (looked in: " in unknown.stderr, unknown.stderr
+    assert str(moved_prefix / "share/windloads/config/spans/no_such_span.yaml") in unknown.stderr, unknown.stderr

@@ -46,7 +46,7 @@ const char* kind_noun(ConfigKind kind) {
 
 // The folder of the naming file, or the current folder for a command line or an API call.
 fs::path naming_folder(const std::string& naming_file) {
-    return naming_file.empty() ? fs::current_path() : fs::path(naming_file).parent_path();
+    return naming_file.empty() ? fs::current_path() : fs::absolute(naming_file).parent_path();
 }
 
 std::vector<fs::path> path_list(const char* variable) {

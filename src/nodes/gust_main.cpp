@@ -26,8 +26,8 @@ a time given (--start-time) or, joining a running span, at the motion source's c
 finishes, at --duration, or on SIGINT/SIGTERM.
 
 Options:
-  --span FILE          span configuration (its gust.wind names the wind config)
-  --wind FILE          wind config (default: the span's gust.wind)
+  --span NAME|FILE     span configuration, a file or a name (its gust.wind names the wind config)
+  --wind NAME|FILE     wind config, a file or a name (default: the span's gust.wind)
   --csv DIR            no DDS: write the field to DIR/gust_section_<id>.csv (time,u,w) for
                        --duration (default: the wind config's), with the targets
                        (targets_psd.csv, targets_coherence.csv, targets_sigma.csv), and exit
@@ -37,7 +37,8 @@ Options:
                        current step, learnt from its heartbeat (waits up to the span's timeout)
   --real-time          pace by the wall clock instead of by the motion source
   --domain N           DDS domain id (default: the span's dds.domain_id)
-  --dds-config FILE    Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --dds-config NAME|FILE  Cyclone DDS XML, or a name (loopback, shm, multihost, secure)
+                       (default: $CYCLONEDDS_URI, else the shipped loopback.xml)
   --quiet              no progress lines
   --help               this text
 

@@ -40,7 +40,8 @@ Before the first step it waits (up to max(timeout, 5 s)) for every section's hea
 the recorder's with --wait-recorder, and names the ones that never appeared.
 
 Options:
-  --span FILE            span configuration (config/spans/*.yaml)
+  --span NAME|FILE       span configuration: a file, or a name (akashi_8) looked up in the
+                         current folder, $WINDLOADS_CONFIG_PATH and the shipped configs
   --steps N              number of steps (default: the span's 'steps')
   --pacing MODE          lock_step or fixed_rate (default: the span's)
   --rate HZ              fixed_rate step rate (default: the span's motion.rate_hz)
@@ -57,7 +58,8 @@ Options:
   --cpu N                pin to CPU N when permitted
   --mlock                lock all memory when permitted
   --domain N             DDS domain id (default: the span's dds.domain_id)
-  --dds-config FILE      Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --dds-config NAME|FILE Cyclone DDS XML, or a name (loopback, shm, multihost, secure)
+                         (default: $CYCLONEDDS_URI, else the shipped loopback.xml)
   --quiet                no progress lines
   --list-sections        print the span's section ids, one per line, and exit
   --gust-source          print the span's gust source (none or dds) and exit

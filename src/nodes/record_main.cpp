@@ -39,12 +39,14 @@ every section; a lock-step source started with --wait-recorder stays within 1024
 it waits for a restarted recorder instead of running past what the sections keep.
 
 Options:
-  --span FILE         span configuration (config/spans/*.yaml)
+  --span NAME|FILE    span configuration: a file, or a name (akashi_8) looked up in the current
+                      folder, $WINDLOADS_CONFIG_PATH and the shipped configs
   --out DIR           output folder (created)
   --sections LIST     comma-separated section ids to record (default: all of the span)
   --resume            append to the files in DIR after their last row (restart after a crash)
   --domain N          DDS domain id (default: the span's dds.domain_id)
-  --dds-config FILE   Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --dds-config NAME|FILE  Cyclone DDS XML, or a name (loopback, shm, multihost, secure)
+                      (default: $CYCLONEDDS_URI, else the shipped loopback.xml)
   --help              this text
 
 Exit status: 0 complete, 1 DDS or I/O failure, 2 bad option or config, 4 steps missing or duplicated.

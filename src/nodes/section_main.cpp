@@ -45,11 +45,13 @@ next load; a sample for a section not in the span is ignored and counted. All co
 Heartbeat topic. Exits when the motion source reports it has finished, or on SIGINT/SIGTERM.
 
 Options:
-  --span FILE         span configuration (config/spans/*.yaml)
+  --span NAME|FILE    span configuration: a file, or a name (akashi_8) looked up in the current
+                      folder, $WINDLOADS_CONFIG_PATH and the shipped configs
   --section ID[,ID..] the section(s) of the span this process serves (one process for several
                       sections saves the per-process cost of DDS on a big span)
   --domain N          DDS domain id (default: the span's dds.domain_id)
-  --dds-config FILE   Cyclone DDS XML (default: $CYCLONEDDS_URI, else config/dds/loopback.xml)
+  --dds-config NAME|FILE  Cyclone DDS XML, or a name (loopback, shm, multihost, secure)
+                      (default: $CYCLONEDDS_URI, else the shipped loopback.xml)
   --checkpoint FILE   where to keep the committed state ({id} in FILE: the section's id; needed
                       with several sections)
   --checkpoint-every N  committed steps between checkpoints (default 1)

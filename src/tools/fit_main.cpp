@@ -29,7 +29,8 @@ Input CSV (example: config/flutter/akashi_equivalent.csv): a '# sign convention:
 K,H1,H2,H3,H4,A1,A2,A3,A4 (or k,... for k = omega B / 2U), one row per frequency.
 
 Options:
-  --derivatives FILE    measured flutter derivatives (CSV)
+  --derivatives FILE    measured flutter derivatives (CSV; or a name in $WINDLOADS_CONFIG_PATH/flutter
+                        or the shipped flutter/, e.g. akashi_equivalent)
   --width B             deck width [m]
   --lift-slope CL       C_L' [1/rad], Scanlan's convention (lift positive down: negative for a
                         deck whose upward lift grows with alpha)
@@ -40,8 +41,8 @@ Options:
   --out FILE            where to write the fragment (default: standard output)
   --plots DIR           PNG plots: measured and fitted derivatives against K, like the thesis'
                         Figure 23, and the fitted functions against s, like its Figure 22
-  --derivatives-of DECK write the equivalent flutter derivatives of a deck file (or name in
-                        config/decks) at --k (default 0.05..2, 16 log-spaced) to --out, and exit
+  --derivatives-of DECK write the equivalent flutter derivatives of a deck (a file or a deck
+                        name) at --k (default 0.05..2, 16 log-spaced) to --out, and exit
   --help                this text
 
 Prints, per derivative, the RMS residual of the fit. Exit status: 0, 1 failure, 2 bad input.

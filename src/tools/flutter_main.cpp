@@ -14,8 +14,8 @@ using namespace windloads;
 
 namespace {
 
-const char* kUsage = R"(Usage: windloads-flutter --deck NAME|FILE --structure FILE [options]
-       windloads-flutter --span FILE --structure FILE [options]
+const char* kUsage = R"(Usage: windloads-flutter --deck NAME|FILE --structure NAME|FILE [options]
+       windloads-flutter --span NAME|FILE --structure NAME|FILE [options]
        windloads-flutter --decay CSV [--column NAME] [--skip S]
 
 Frequency domain: the deck's equivalent flutter derivatives (MODEL.md) in the equations of a
@@ -27,10 +27,11 @@ deck, projected on the modes section by section (2n x 2n eigenproblem for n mode
 of all sections scale together and U is the first section's.
 
 Options:
-  --deck NAME|FILE      deck (config/decks/NAME.yaml or a file)
-  --span FILE           instead of --deck: a span (its sections' decks, positions, influence
+  --deck NAME|FILE      deck: a file, or a name looked up in the current folder,
+                        $WINDLOADS_CONFIG_PATH/decks and the shipped decks
+  --span NAME|FILE      instead of --deck: a span (its sections' decks, positions, influence
                         lengths and relative speeds; air density from the span)
-  --structure FILE      section oscillator, or modes with --span
+  --structure NAME|FILE section oscillator, or modes with --span
   --air-density RHO     [kg/m^3] (default 1.225)
   --speed-min U         (default 5)      --speed-max U   (default 300)
   --table N             also print the modes at N speeds over the range (default 12)

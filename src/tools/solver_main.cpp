@@ -17,7 +17,7 @@ using namespace windloads;
 
 namespace {
 
-const char* kUsage = R"(Usage: windloads-solver --span FILE --structure FILE [options]
+const char* kUsage = R"(Usage: windloads-solver --span NAME|FILE --structure NAME|FILE [options]
 
 An example structural solver coupled to the wind loads of the section nodes over DDS (the
 windloads client library), or in-process (with the span's gust field computed here when its gust
@@ -33,8 +33,8 @@ Coupling:
              commit: the sections advance with the converged motion
 
 Options:
-  --span FILE            sections (ids, decks, U, static angles) and time step
-  --structure FILE       the section oscillator
+  --span NAME|FILE       sections (ids, decks, U, static angles) and time step
+  --structure NAME|FILE  the section oscillator
   --coupling MODE        explicit or implicit (default implicit)
   --tolerance X          implicit: relative change in motion (default 1e-8)
   --integrator NAME      newmark (average acceleration, default) or generalized-alpha
@@ -47,7 +47,7 @@ Options:
   --out FILE             CSV of every step: time, iterations, then h, alpha, lift, moment per section
                          (and q per mode for a modal structure)
   --timeout S            how long to wait for the sections (default 30)
-  --domain N, --dds-config FILE   as for every node
+  --domain N, --dds-config NAME|FILE   as for every node
   --help                 this text
 
 Prints a summary: steps, iterations per step (mean, max), wall time.

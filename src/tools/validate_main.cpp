@@ -34,7 +34,8 @@ least-squares fit over whole periods, against T(k) of the deck's indicial functi
 beside the thesis' published numbers.
 
 Options:
-  --deck NAME|FILE      deck to validate (repeatable); a NAME is config/decks/NAME.yaml
+  --deck NAME|FILE      deck to validate (repeatable); a NAME is looked up in the current folder,
+                        $WINDLOADS_CONFIG_PATH/decks and the shipped decks
                         (default: akashi and tsurumi)
   --input LIST          alpha, heave or alpha,heave (default alpha,heave)
   --k LIST              reduced frequencies k = omega B / (2U) (default 0.2,0.5,1)

@@ -71,7 +71,7 @@ SectionModel::SectionModel(SectionParameters parameters) : p_(std::move(paramete
     static_slopes_ = d.static_coefficients.slopes_at(p_.static_angle);
     if (p_.scheme == MemoryScheme::thesis_sum) {
         thesis_kernel_ = TruncatedSumKernel({functions_.begin(), functions_.end()}, p_.thesis.step,
-                                            p_.thesis.memory_length, p_.thesis.kernel);
+                                            p_.thesis.memory_length, p_.thesis.kernel, p_.thesis.pairing);
     }
 }
 
@@ -145,9 +145,12 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
         if (state.started && std::abs(ds - p_.thesis.step) > kSameStepTolerance * p_.thesis.step) {
             return invalid_loads(status::step_not_supported);
         }
-        // Steady start: the window filled with the first input, as if held since ever.
-        const bool fill = !state.started && p_.initial_history == InitialHistory::steady;
-        for (std::size_t i = 0; i < (fill ? thesis_kernel_.lag_count() : 1); ++i) push_sample(thesis_kernel_, state.history, x.data());
+        // Steady start: the history filled with the first input, as if held since ever.
+        if (!state.started && p_.initial_history == InitialHistory::steady) {
+            fill_steady(thesis_kernel_, state.history, x.data());
+        } else {
+            push_sample(thesis_kernel_, state.history, x.data());
+        }
         truncated_responses(thesis_kernel_, state.history, r.data());
     }
 

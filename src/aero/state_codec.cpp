@@ -7,7 +7,7 @@ namespace windloads::aero {
 
 namespace {
 constexpr std::uint32_t kMagic = 0x4B434C57;  // "WLCK"
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the thesis scheme's running sums (s_L infinite)
 
 struct Writer {
     std::vector<std::uint8_t> out;
@@ -47,7 +47,7 @@ std::uint64_t state_fingerprint(const SectionParameters& p) {
     }
     for (double v : {p.deck.width, p.mean_wind_speed, p.static_angle, static_cast<double>(p.scheme),
                      static_cast<double>(p.interpolation), p.thesis.step, p.thesis.memory_length,
-                     static_cast<double>(p.gust_admittance)}) {
+                     static_cast<double>(p.thesis.pairing), static_cast<double>(p.gust_admittance)}) {
         h = mix(h, v);
     }
     return h;
@@ -75,8 +75,10 @@ std::vector<std::uint8_t> encode_state(const SectionState& s, std::uint64_t fing
     w.put(fingerprint);
     w.put(step);
     plain_fields(s, [&](const auto& v) { w.put(v); });
-    w.put(static_cast<std::uint64_t>(s.history.samples.size()));
-    for (double x : s.history.samples) w.put(x);
+    for (const auto* values : {&s.history.samples, &s.history.sums}) {
+        w.put(static_cast<std::uint64_t>(values->size()));
+        for (double x : *values) w.put(x);
+    }
     return w.out;
 }
 
@@ -87,17 +89,19 @@ SectionState decode_state(const std::vector<std::uint8_t>& bytes, std::uint64_t 
     r.get(magic);
     r.get(version);
     if (magic != kMagic) throw CheckpointError("not a windloads checkpoint");
-    if (version != kVersion) throw CheckpointError("checkpoint version " + std::to_string(version) + ", expected 1");
+    if (version != kVersion) throw CheckpointError("checkpoint version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
     r.get(print);
     if (print != fingerprint) throw CheckpointError("the checkpoint belongs to another section or model");
     SectionState s;
     r.get(step);
     plain_fields(s, [&](auto& v) { r.get(v); });
-    std::uint64_t n = 0;
-    r.get(n);
-    if (n > bytes.size()) throw CheckpointError("checkpoint history size out of range");
-    s.history.samples.resize(n);
-    for (auto& x : s.history.samples) r.get(x);
+    for (auto* values : {&s.history.samples, &s.history.sums}) {
+        std::uint64_t n = 0;
+        r.get(n);
+        if (n > bytes.size()) throw CheckpointError("checkpoint history size out of range");
+        values->resize(n);
+        for (auto& x : *values) r.get(x);
+    }
     if (r.at != bytes.size()) throw CheckpointError("checkpoint has trailing bytes");
     return s;
 }

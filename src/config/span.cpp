@@ -147,6 +147,9 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
                                    ? aero::InitialHistory::steady
                                    : aero::InitialHistory::rest;
         if (m.has("thesis_memory_length")) span.thesis_memory_length = m.positive("thesis_memory_length");
+        if (m.choice("thesis_pairing", {"program", "printed"}, "program") == "printed") {
+            span.thesis_pairing = aero::ThesisPairing::printed;
+        }
         m.finish();
     }
 
@@ -221,6 +224,7 @@ aero::SectionParameters section_parameters(const SpanConfig& span, const Section
     p.initial_history = span.initial_history;
     p.thesis.step = 2.0 * s.mean_wind_speed * span.time_step / s.deck.width;
     p.thesis.memory_length = span.thesis_memory_length;
+    p.thesis.pairing = span.thesis_pairing;
     return p;
 }
 

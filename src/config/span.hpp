@@ -75,6 +75,7 @@ struct SpanConfig {
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;
     aero::InitialHistory initial_history = aero::InitialHistory::rest;
     double thesis_memory_length = 20.0;
+    aero::ThesisPairing thesis_pairing = aero::ThesisPairing::program;
     MotionConfig motion;
     std::vector<SectionConfig> sections;
 

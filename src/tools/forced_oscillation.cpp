@@ -35,6 +35,18 @@ HarmonicFit fit_harmonic(const std::vector<double>& s, const std::vector<double>
     return {std::hypot(c[0], c[1]), std::atan2(-c[1], c[0]), c[2]};
 }
 
+HarmonicFit thesis_maximum_estimate(const std::vector<double>& s, const std::vector<double>& y, double k, double ds) {
+    constexpr double kFirstRow = 15.0;  // WForces = resultFe(1500:end, :) at ds = 0.01
+    std::size_t best = s.size();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (s[i] >= kFirstRow - 0.5 * ds && (best == s.size() || y[i] > y[best])) best = i;
+    }
+    if (best == s.size()) throw std::invalid_argument("the thesis' estimate needs samples after s = 15");
+    double phase = -k * (s[best] + ds);  // DSL = -(bL + 1500) ds: one row past the maximum's
+    while (phase < -kPi) phase += 2.0 * kPi;
+    return {y[best], phase, 0.0};
+}
+
 std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k) {
     if (input == ForcedInput::alpha) {
         return lift ? deck.lift_slope * deck.lift_alpha.frequency_response(k)
@@ -54,6 +66,7 @@ aero::SectionParameters case_parameters(const ForcedOscillationCase& c) {
     p.interpolation = c.interpolation;
     p.thesis.step = c.step;
     p.thesis.memory_length = c.thesis_memory_length;
+    p.thesis.pairing = c.thesis_pairing;
     return p;
 }
 
@@ -70,8 +83,8 @@ ForcedOscillationPlan plan_forced_oscillation(const ForcedOscillationCase& c) {
         }
     }
     ForcedOscillationPlan plan;
-    plan.transient = c.scheme == aero::MemoryScheme::exact ? std::min(10.0 / slowest, 3000.0)
-                                                           : c.thesis_memory_length + c.step;
+    const bool whole_history = c.scheme == aero::MemoryScheme::exact || std::isinf(c.thesis_memory_length);
+    plan.transient = whole_history ? std::min(10.0 / slowest, 3000.0) : c.thesis_memory_length + c.step;
     if (!std::isfinite(plan.transient)) plan.transient = 0.0;
     const double period = 2.0 * kPi / k;
     const double periods = std::max(4.0, std::ceil(100.0 / period));
@@ -92,19 +105,22 @@ ForcedOscillationResult analyse_forced_oscillation(const ForcedOscillationCase& 
     const double qB = dynamic_pressure * c.deck.width;
     ForcedOscillationResult result;
     result.transient = plan.transient;
-    std::vector<double> s_fit, lift_fit, moment_fit;
+    std::vector<double> s_all, lift_all, moment_all;  // L/(qB), M/(qB^2) of every step
     for (long n = 0; n < plan.total; ++n) {
         const double s = static_cast<double>(n) * c.step;
         const auto i = static_cast<std::size_t>(n);
         if (s < history_length) result.history.push_back({s, std::cos(k * s), lift[i], moment[i]});
-        if (n >= plan.first_fit) {
-            s_fit.push_back(s);
-            lift_fit.push_back(lift[i] / qB);
-            moment_fit.push_back(moment[i] / (qB * c.deck.width));
-        }
+        s_all.push_back(s);
+        lift_all.push_back(lift[i] / qB);
+        moment_all.push_back(moment[i] / (qB * c.deck.width));
     }
-    result.lift = fit_harmonic(s_fit, lift_fit, k);
-    result.moment = fit_harmonic(s_fit, moment_fit, k);
+    const auto tail = [&](const std::vector<double>& v) {
+        return std::vector<double>(v.begin() + plan.first_fit, v.end());
+    };
+    result.lift = fit_harmonic(tail(s_all), tail(lift_all), k);
+    result.moment = fit_harmonic(tail(s_all), tail(moment_all), k);
+    result.lift_by_maximum = thesis_maximum_estimate(s_all, lift_all, k, c.step);
+    result.moment_by_maximum = thesis_maximum_estimate(s_all, moment_all, k, c.step);
     result.lift_reference = reference_response(c.deck, c.input, true, k);
     result.moment_reference = reference_response(c.deck, c.input, false, k);
     return result;
@@ -136,6 +152,37 @@ ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, d
         moment.push_back(loads.self_excited.moment);
     }
     return analyse_forced_oscillation(c, lift, moment, model.dynamic_pressure(), history_length);
+}
+
+ThesisErrorDecomposition decompose_thesis_error(const ForcedOscillationCase& c) {
+    const auto run = [&](aero::ThesisPairing pairing, double memory_length) {
+        ForcedOscillationCase variant = c;
+        variant.scheme = aero::MemoryScheme::thesis_sum;
+        variant.thesis_pairing = pairing;
+        variant.thesis_memory_length = memory_length;
+        return run_forced_oscillation(variant);
+    };
+    const double whole = std::numeric_limits<double>::infinity();
+    const auto rectangle = run(aero::ThesisPairing::printed, whole);
+    const auto shifted = run(aero::ThesisPairing::program, whole);
+    const auto program = run(aero::ThesisPairing::program, c.thesis_memory_length);
+    const auto parts = [&](bool lift) {
+        const auto error = [&](const ForcedOscillationResult& r) {
+            const auto& fit = lift ? r.lift : r.moment;
+            const auto ref = lift ? r.lift_reference : r.moment_reference;
+            return ErrorPart{fit.amplitude / std::abs(ref) - 1.0, std::remainder(fit.phase - std::arg(ref), 2.0 * kPi)};
+        };
+        const auto minus = [](const ErrorPart& a, const ErrorPart& b) {
+            return ErrorPart{a.amplitude - b.amplitude, a.phase - b.phase};
+        };
+        ThesisErrorParts p;
+        p.total = error(program);
+        p.rectangle = error(rectangle);
+        p.shift = minus(error(shifted), p.rectangle);
+        p.truncation = minus(p.total, error(shifted));
+        return p;
+    };
+    return {parts(true), parts(false)};
 }
 
 }  // namespace windloads::tools

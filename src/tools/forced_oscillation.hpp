@@ -31,7 +31,8 @@ struct ForcedOscillationCase {
     double step = 0.01;              // ds
     aero::MemoryScheme scheme = aero::MemoryScheme::exact;
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;  // exact scheme
-    double thesis_memory_length = 20.0;  // s_L, thesis scheme only
+    double thesis_memory_length = 20.0;  // s_L, thesis scheme only (+infinity: the whole history)
+    aero::ThesisPairing thesis_pairing = aero::ThesisPairing::program;  // thesis scheme only
     double mean_wind_speed = 20.0;       // U [m/s] (thesis VII.a)
     double air_density = 1.2;            // thesis' listing
 };
@@ -40,8 +41,15 @@ struct HistoryPoint {
     double s, input, lift, moment;  // lift [N/m], moment [N m/m], self-excited
 };
 
+// The thesis' own measurement (its 3rd appendix, b): the largest value after row 1500 (s >= 15)
+// and its place, phase = -k (s_max + ds) wrapped into [-pi, pi) (its index is one row late).
+// Used only to compare with the thesis' published program column; the fit above is the
+// measurement, since the largest value also carries the offset and what is left of the transient.
+HarmonicFit thesis_maximum_estimate(const std::vector<double>& s, const std::vector<double>& y, double k, double ds);
+
 struct ForcedOscillationResult {
     HarmonicFit lift, moment;                       // of L/(qB) and M/(qB^2)
+    HarmonicFit lift_by_maximum, moment_by_maximum;  // the same, measured as the thesis did
     std::complex<double> lift_reference, moment_reference;  // C T(k) (times 2/B for heave)
     double transient = 0.0;                         // s at which the fit window starts
     std::vector<HistoryPoint> history;              // the first history_length of s, if asked
@@ -53,8 +61,9 @@ std::complex<double> reference_response(const aero::DeckAerodynamics& deck, Forc
 // The model parameters of the case.
 aero::SectionParameters case_parameters(const ForcedOscillationCase& c);
 
-// How long to run: until the slowest memory term has faded (exact scheme: s ≈ 10 / b_min, at
-// most 3000) or past s_L (thesis scheme), then at least 4 periods and s >= 100 to fit.
+// How long to run: until the slowest memory term has faded (exact scheme, and the thesis scheme
+// with the whole history: s ≈ 10 / b_min, at most 3000) or past s_L (thesis scheme), then at
+// least 4 periods and s >= 100 to fit.
 struct ForcedOscillationPlan {
     double transient = 0.0;  // s at which the fit window starts
     long first_fit = 0;      // first step fitted
@@ -67,6 +76,24 @@ ForcedOscillationPlan plan_forced_oscillation(const ForcedOscillationCase& c);
 ForcedOscillationResult analyse_forced_oscillation(const ForcedOscillationCase& c, const std::vector<double>& lift,
                                                    const std::vector<double>& moment, double dynamic_pressure,
                                                    double history_length = 0.0);
+
+// The thesis scheme's error against C T(k) (amplitude relative, phase [rad]), taken apart by
+// runs of the case at its ds and s_L:
+//   rectangle  = the rectangle rule alone: the kernel at m ds (eq. 6.3 as printed), the whole history;
+//   shift      = the program's kernel at (m + 1) ds, the whole history, minus the rectangle's;
+//   truncation = the program's scheme at s_L, minus the whole-history one;
+// so that rectangle + shift + truncation = total, the program's error (truncated_sum.hpp).
+struct ErrorPart {
+    double amplitude = 0.0;  // relative
+    double phase = 0.0;      // [rad]
+};
+struct ThesisErrorParts {
+    ErrorPart total, rectangle, shift, truncation;
+};
+struct ThesisErrorDecomposition {
+    ThesisErrorParts lift, moment;
+};
+ThesisErrorDecomposition decompose_thesis_error(const ForcedOscillationCase& c);
 
 // Runs the forced oscillation long enough for the slowest memory term to fade (exact scheme:
 // s ≈ 10 / b_min, at most 3000) or past s_L (thesis scheme), then fits at least 4 periods and s >= 100.

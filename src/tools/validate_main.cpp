@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,7 +43,14 @@ Options:
   --ds X                dimensionless step ds = 2 U dt / B (default 0.01)
   --scheme LIST         exact, thesis or exact,thesis (default exact,thesis)
   --interpolation MODE  input between samples for the exact scheme: quadratic (default) or linear
-  --memory-length S_L   memory length of the thesis scheme (default 20)
+  --memory-length S_L   memory length of the thesis scheme (default 20; inf: the whole history)
+  --thesis-pairing P    the thesis scheme as its program computes it (program: the kernel at
+                        (m + 1) ds with the input m steps ago, the default) or as eq. 6.3 prints it
+                        (printed: the kernel at m ds)
+  --decompose           instead: the thesis scheme's error against C T(k), per case, taken apart
+                        by runs: the rectangle rule alone (printed pairing, whole history), the
+                        program's one-step shift (program pairing, whole history, minus that), the
+                        truncation at s_L (program pairing, s_L, minus that)
   --csv FILE            write one row per case to FILE ('-' for stdout; the table then goes to stderr)
   --plots DIR           also sweep k, write CSVs and PNG plots (amplitude and phase against k,
                         like the thesis' Figures 28-31 and 34-37, and a time history like Figure 27)
@@ -67,6 +75,8 @@ struct Options {
     double ds = 0.01;
     std::vector<aero::MemoryScheme> schemes{aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum};
     double memory_length = 20.0;
+    aero::ThesisPairing pairing = aero::ThesisPairing::program;
+    bool decompose = false;
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;
     std::string csv;
     std::string plots;
@@ -91,7 +101,15 @@ Options parse(const cli::Args& args) {
     if (args.choice("--interpolation", {"quadratic", "linear"}, "quadratic") == "linear") {
         o.interpolation = aero::InputInterpolation::linear;
     }
-    o.memory_length = args.positive("--memory-length", o.memory_length);
+    if (args.value("--memory-length") == "inf") {
+        o.memory_length = std::numeric_limits<double>::infinity();
+    } else {
+        o.memory_length = args.positive("--memory-length", o.memory_length);
+    }
+    if (args.choice("--thesis-pairing", {"program", "printed"}, "program") == "printed") {
+        o.pairing = aero::ThesisPairing::printed;
+    }
+    o.decompose = args.has("--decompose");
     o.csv = args.value("--csv");
     o.plots = args.value("--plots");
     o.write_span = args.value("--write-span");
@@ -128,6 +146,7 @@ tools::ForcedOscillationCase make_case(const aero::DeckAerodynamics& deck, tools
     c.scheme = scheme;
     c.interpolation = o.interpolation;
     c.thesis_memory_length = o.memory_length;
+    c.thesis_pairing = o.pairing;
     return c;
 }
 
@@ -138,6 +157,7 @@ struct Row {
     double k, ds;
     std::string scheme, interpolation;
     double amplitude, phase, amplitude_ref, phase_ref;
+    double amplitude_by_maximum, phase_by_maximum;  // measured as the thesis did
 };
 
 void add_rows(std::vector<Row>& rows, const std::string& deck_key, const tools::ForcedOscillationCase& c,
@@ -145,11 +165,11 @@ void add_rows(std::vector<Row>& rows, const std::string& deck_key, const tools::
     const char* interpolation = c.scheme == aero::MemoryScheme::exact ? tools::name(c.interpolation) : "none";
     for (int lift = 1; lift >= 0; --lift) {
         const auto& fit = lift ? r.lift : r.moment;
+        const auto& by_maximum = lift ? r.lift_by_maximum : r.moment_by_maximum;
         const auto ref = lift ? r.lift_reference : r.moment_reference;
         rows.push_back({deck_key, tools::name(c.input), lift ? "lift" : "moment", c.reduced_frequency, c.step,
-                        tools::name(c.scheme), interpolation,
-                        fit.amplitude,
-                        fit.phase, std::abs(ref), std::arg(ref)});
+                        tools::name(c.scheme), interpolation, fit.amplitude, fit.phase, std::abs(ref), std::arg(ref),
+                        by_maximum.amplitude, by_maximum.phase});
     }
 }
 
@@ -207,8 +227,8 @@ const Row* find(const std::vector<Row>& rows, const Row& like, const char* schem
 }
 
 void print_table(std::FILE* out, const std::vector<Row>& rows, const Options& o) {
-    std::fprintf(out, "Forced oscillation, self-excited forces only; ds = %g, thesis scheme s_L = %g.\n", o.ds,
-                 o.memory_length);
+    std::fprintf(out, "Forced oscillation, self-excited forces only; ds = %g, thesis scheme s_L = %g, kernel at %s.\n",
+                 o.ds, o.memory_length, o.pairing == aero::ThesisPairing::program ? "(m + 1) ds (its program)" : "m ds (eq. 6.3)");
     std::fprintf(out, "Amplitude of L/(qB) or M/(qB^2) per unit input, phase [rad]; error = ours vs C T(k).\n\n");
     std::fprintf(out, "%-8s %-5s %-6s %4s | %-15s | %-26s | %-26s | %-13s | %-13s\n", "deck", "input", "output", "k",
                  "C T(k)", "exact scheme (err)", "thesis scheme (err)", "thesis: FD", "thesis: prog");
@@ -231,6 +251,84 @@ void print_table(std::FILE* out, const std::vector<Row>& rows, const Options& o)
             std::fprintf(out, " %-13s | %-13s\n", "-", "-");
         }
     }
+}
+
+bool thesis_conditions(const Options& o) {
+    return std::abs(o.ds - 0.01) < 1e-12 && o.memory_length == 20.0 && o.pairing == aero::ThesisPairing::program;
+}
+
+// The thesis' program column against the thesis scheme as its program computes it, measured as
+// the thesis measured (the largest value after s = 15) and by a fit: reproduced within half a unit
+// of the printed digit or 0.5% in amplitude, and 0.01 rad in phase (published_results.hpp).
+void print_reproduction(std::FILE* out, const std::vector<Row>& rows, const Options& o) {
+    if (!thesis_conditions(o)) return;
+    std::size_t cases = 0, reproduced = 0;
+    std::string header = "\nThe thesis' program column, reproduced: its scheme as its program computes it (ds = 0.01,\n"
+                         "s_L = 20, kernel at (m + 1) ds), measured as the thesis measured (largest value after s = 15).\n\n";
+    for (const auto& r : rows) {
+        const auto pub = tools::published_result(r.deck, r.input, r.output, r.k);
+        if (r.scheme != std::string("thesis") || !pub) continue;
+        if (cases++ == 0) {
+            std::fprintf(out, "%s%-8s %-5s %-6s %4s | %-15s | %-15s | %-15s | %s\n", header.c_str(), "deck", "input", "output",
+                         "k", "thesis: prog", "thesis' measure", "fit", "reproduced");
+        }
+        const auto check = tools::reproduces_program_column(*pub, r.amplitude_by_maximum, r.phase_by_maximum);
+        reproduced += check.both() ? 1 : 0;
+        std::fprintf(out, "%-8s %-5s %-6s %4g | %7.3f %7.2f | %7.4f %7.3f | %7.4f %7.3f | %s%s%s\n", r.deck.c_str(),
+                     r.input.c_str(), r.output.c_str(), r.k, pub->program_amplitude, pub->program_phase,
+                     r.amplitude_by_maximum, r.phase_by_maximum, r.amplitude, r.phase, check.both() ? "yes" : "no",
+                     pub->not_reproduced ? ": " : "", pub->not_reproduced ? pub->not_reproduced : "");
+    }
+    if (cases > 0) std::fprintf(out, "%zu of %zu printed cases reproduced\n", reproduced, cases);
+}
+
+// The thesis scheme's error against C T(k), taken apart by runs (--decompose).
+int decompose(const std::vector<NamedDeck>& decks, const Options& o) {
+    std::FILE* table = o.csv == "-" ? stderr : stdout;
+    std::ofstream file;
+    std::ostream* csv = nullptr;
+    if (o.csv == "-") {
+        csv = &std::cout;
+    } else if (!o.csv.empty()) {
+        file.open(o.csv);
+        if (!file) throw std::runtime_error("cannot write " + o.csv);
+        csv = &file;
+    }
+    if (csv) {
+        *csv << "deck,input,output,k,total_amplitude,total_phase,rectangle_amplitude,rectangle_phase,shift_amplitude,"
+                "shift_phase,truncation_amplitude,truncation_phase\n";
+    }
+    std::fprintf(table, "The thesis scheme's error against C T(k) (ds = %g, s_L = %g), taken apart by runs:\n"
+                        "  rectangle  = the rectangle rule alone: kernel at m ds, the whole history\n"
+                        "  shift      = the program's kernel at (m + 1) ds, the whole history, minus the above\n"
+                        "  truncation = the program's scheme at s_L, minus the above; the three add up to total\n"
+                        "Amplitude errors relative [%%], phase errors [rad].\n\n",
+                 o.ds, o.memory_length);
+    std::fprintf(table, "%-8s %-5s %-6s %4s | %-17s | %-17s | %-17s | %-17s\n", "deck", "input", "output", "k", "total",
+                 "rectangle", "shift", "truncation");
+    for (const auto& d : decks) {
+        for (auto input : o.inputs) {
+            for (double k : o.ks) {
+                const auto parts = tools::decompose_thesis_error(make_case(d.deck, input, k, aero::MemoryScheme::thesis_sum, o));
+                for (int lift = 1; lift >= 0; --lift) {
+                    const auto& p = lift ? parts.lift : parts.moment;
+                    std::fprintf(table, "%-8s %-5s %-6s %4g |", d.key.c_str(), tools::name(input), lift ? "lift" : "moment", k);
+                    for (const auto& part : {p.total, p.rectangle, p.shift, p.truncation}) {
+                        std::fprintf(table, " %+8.3f%% %+7.4f |", 100.0 * part.amplitude, part.phase);
+                    }
+                    std::fprintf(table, "\n");
+                    if (csv) {
+                        *csv << d.key << ',' << tools::name(input) << ',' << (lift ? "lift" : "moment") << ',' << k;
+                        for (const auto& part : {p.total, p.rectangle, p.shift, p.truncation}) {
+                            *csv << ',' << part.amplitude << ',' << part.phase;
+                        }
+                        *csv << '\n';
+                    }
+                }
+            }
+        }
+    }
+    return 0;
 }
 
 using Histories = std::vector<std::pair<aero::MemoryScheme, std::vector<tools::HistoryPoint>>>;
@@ -319,7 +417,8 @@ void write_validation_span(const std::vector<NamedDeck>& decks, const Options& o
         << "time_step: " << kNetworkTimeStep << "\n"
         << "steps: " << steps << "\n"
         << "model: {memory: " << tools::name(scheme) << ", interpolation: " << tools::name(o.interpolation)
-        << ", thesis_memory_length: " << o.memory_length << "}\n"
+        << ", thesis_memory_length: " << o.memory_length
+        << ", thesis_pairing: " << (o.pairing == aero::ThesisPairing::program ? "program" : "printed") << "}\n"
         << "motion: {kind: harmonic, amplitude: 1, frequency_hz: " << omega / (2.0 * kPi)
         << ", pacing: lock_step, timeout_s: 30}\n"
         << "sections:\n"
@@ -362,6 +461,7 @@ RecordedRuns analyse_records(const Options& o) {
             c.scheme = span.scheme;
             c.interpolation = span.interpolation;
             c.thesis_memory_length = span.thesis_memory_length;
+            c.thesis_pairing = span.thesis_pairing;
             std::vector<double> lift, moment;
             for (const auto& r : valid) {
                 lift.push_back(r.lift_self_excited());
@@ -388,9 +488,9 @@ RecordedRuns analyse_records(const Options& o) {
 
 int run(int argc, char** argv) {
     const cli::Args args(argc, argv, kUsage,
-                         {"--deck", "--input", "--k", "--ds", "--scheme", "--interpolation", "--memory-length", "--csv", "--plots",
-                          "--write-span", "--domain", "--from-records"},
-                         {});
+                         {"--deck", "--input", "--k", "--ds", "--scheme", "--interpolation", "--memory-length",
+                          "--thesis-pairing", "--csv", "--plots", "--write-span", "--domain", "--from-records"},
+                         {"--decompose"});
     const Options o = parse(args);
     std::vector<NamedDeck> decks;
     for (const auto& d : o.decks) decks.push_back(load(d));
@@ -398,6 +498,7 @@ int run(int argc, char** argv) {
         write_validation_span(decks, o);
         return 0;
     }
+    if (o.decompose) return decompose(decks, o);
     std::vector<Row> rows;
     RecordedRuns recorded;
     if (!o.from_records.empty()) {
@@ -409,6 +510,7 @@ int run(int argc, char** argv) {
     }
     std::FILE* table = o.csv == "-" ? stderr : stdout;
     print_table(table, rows, o);
+    print_reproduction(table, rows, o);
     if (o.csv == "-") {
         write_csv(std::cout, rows);
     } else if (!o.csv.empty()) {

@@ -6,6 +6,7 @@
 #include "windloads/aero/thin_airfoil.hpp"
 #include "test_support.hpp"
 #include "tools/forced_oscillation.hpp"
+#include "tools/published_results.hpp"
 
 using namespace windloads;
 
@@ -55,15 +56,65 @@ TEST(FrequencyResponse, AkashiExactSchemeAtCoarsestStep) { expect_matches_refere
 TEST(FrequencyResponse, TsurumiExactSchemeAtCoarsestStep) { expect_matches_reference("tsurumi", 0.1, kCoarse, 5e-3, 2e-3); }
 TEST(FrequencyResponse, FlatPlateExactSchemeAtCoarsestStep) { expect_matches_reference("flat_plate", 0.1, kCoarse, 5e-3, 2e-3); }
 
-TEST(FrequencyResponse, ThesisSchemeTruncationShowsInAkashiMoment) {
-    // The truncated rectangle sum misses Akashi's moment by several percent (b = 0.025 term keeps
-    // 61% of its weight beyond s_L = 20), while the exact scheme does not.
+// The thesis scheme as its program computes it (ds = 0.01, s_L = 20, the kernel at (m + 1) ds),
+// measured as the thesis measured, gives the program column the thesis printed (tables VII.b,
+// VII.c), within half a unit of the printed digit or 0.5% in amplitude and 0.01 rad in phase; the
+// rows listed as not reproduced (published_results.cpp, with the reason) are exactly those that
+// fail, so the list stays true.
+TEST(FrequencyResponse, ThesisSchemeReproducesThePublishedProgramColumn) {
+    int cases = 0, reproduced = 0;
+    for (const char* deck : {"akashi", "tsurumi"}) {
+        for (auto input : {tools::ForcedInput::alpha, tools::ForcedInput::heave}) {
+            for (double k : {0.2, 0.5, 1.0}) {
+                tools::ForcedOscillationCase c;
+                c.deck = test_support::shipped_deck(deck);
+                c.input = input;
+                c.reduced_frequency = k;
+                c.scheme = aero::MemoryScheme::thesis_sum;
+                const auto r = tools::run_forced_oscillation(c);
+                for (bool lift : {true, false}) {
+                    const auto pub = tools::published_result(deck, tools::name(input), lift ? "lift" : "moment", k);
+                    ASSERT_TRUE(pub.has_value());
+                    const auto& measured = lift ? r.lift_by_maximum : r.moment_by_maximum;
+                    const auto check = tools::reproduces_program_column(*pub, measured.amplitude, measured.phase);
+                    ++cases;
+                    reproduced += check.both() ? 1 : 0;
+                    EXPECT_EQ(check.both(), pub->not_reproduced == nullptr)
+                        << deck << " " << tools::name(input) << (lift ? " lift" : " moment") << " k = " << k << ": "
+                        << measured.amplitude << " " << measured.phase << " against " << pub->program_amplitude << " "
+                        << pub->program_phase;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(cases, 24);
+    EXPECT_EQ(reproduced, 20);
+}
+
+// The thesis' error taken apart (issue 17, from a plain Python rendering of the program's loop):
+// with its pairing and the whole history, Akashi at k = 0.2 still misses C T(k) by +0.96%
+// (alpha -> lift), -6.6% (alpha -> moment), +28.3% (heave -> lift); at s_L = 20 by +1.73%,
+// -7.00%, +29.7%.  So the truncation adds under a point; the rectangle rule and the one-step shift
+// on the fast terms make the rest.  The parts add up to the total.
+TEST(FrequencyResponse, TheThesisErrorIsTheRectangleRuleAndTheShiftNotTheTruncation) {
     tools::ForcedOscillationCase c;
     c.deck = test_support::shipped_deck("akashi");
     c.reduced_frequency = 0.2;
-    c.scheme = aero::MemoryScheme::thesis_sum;
-    const auto thesis = tools::run_forced_oscillation(c);
-    EXPECT_GT(std::abs(thesis.moment.amplitude / std::abs(thesis.moment_reference) - 1.0), 0.03);
+    const auto alpha = tools::decompose_thesis_error(c);
+    c.input = tools::ForcedInput::heave;
+    const auto heave = tools::decompose_thesis_error(c);
+    const struct {
+        const tools::ThesisErrorParts& parts;
+        double whole_history, total;  // [%]
+    } cases[] = {{alpha.lift, 0.96, 1.73}, {alpha.moment, -6.6, -7.00}, {heave.lift, 28.3, 29.7}};
+    for (const auto& e : cases) {
+        const auto& p = e.parts;
+        EXPECT_NEAR(100.0 * (p.rectangle.amplitude + p.shift.amplitude), e.whole_history, 0.1);
+        EXPECT_NEAR(100.0 * p.total.amplitude, e.total, 0.1);
+        EXPECT_LT(std::abs(100.0 * p.truncation.amplitude), 1.5);
+        EXPECT_NEAR(p.rectangle.amplitude + p.shift.amplitude + p.truncation.amplitude, p.total.amplitude, 1e-15);
+        EXPECT_NEAR(p.rectangle.phase + p.shift.phase + p.truncation.phase, p.total.phase, 1e-15);
+    }
 }
 
 TEST(ThinAirfoil, TheodorsenMatchesTabulatedValues) {

@@ -36,6 +36,9 @@ inline bool same_bits(const aero::SectionState& a, const aero::SectionState& b) 
            same_bits(a.last_step, b.last_step) && same_bits(a.weights_step, b.weights_step) &&
            same_bits(a.weights_previous_step, b.weights_previous_step) && same_bits(a.weights, b.weights) &&
            a.history.newest == b.history.newest && a.history.stored == b.history.stored &&
+           a.history.sums.size() == b.history.sums.size() &&
+           (a.history.sums.empty() ||
+            std::memcmp(a.history.sums.data(), b.history.sums.data(), a.history.sums.size() * sizeof(double)) == 0) &&
            a.history.samples.size() == b.history.samples.size() &&
            (a.history.samples.empty() ||
             std::memcmp(a.history.samples.data(), b.history.samples.data(), a.history.samples.size() * sizeof(double)) == 0);

@@ -28,7 +28,7 @@ namespace windloads::aero {
 
 enum class MemoryScheme {
     exact,       // recursive update, infinite memory (exact_memory.hpp)
-    thesis_sum,  // rectangle sum over the last s_L (thesis eq. 6.3), fixed step, reference only
+    thesis_sum,  // the thesis' rectangle sum over the last s_L, fixed step, reference only (truncated_sum.hpp)
 };
 
 enum class GustAdmittance {
@@ -43,8 +43,9 @@ enum class InitialHistory {
 
 struct ThesisSchemeSettings {
     double step = 0.01;           // ds, the only step the scheme accepts
-    double memory_length = 20.0;  // s_L
+    double memory_length = 20.0;  // s_L; +infinity: the whole history (truncated_sum.hpp)
     KernelEvaluation kernel = KernelEvaluation::tabulated;
+    ThesisPairing pairing = ThesisPairing::program;  // as the thesis' program computes (truncated_sum.hpp)
 };
 
 struct SectionParameters {

@@ -9,21 +9,31 @@
 
 using namespace windloads;
 
+namespace {
+// The response of a one-function kernel to one unit sample at step 0 and zeros after, steps 0..39.
+std::vector<double> impulse_response(const aero::TruncatedSumKernel& kernel) {
+    aero::TruncatedHistory history;
+    std::vector<double> r(40, 0.0);
+    for (std::size_t n = 0; n < r.size(); ++n) {
+        const double x = n == 0 ? 1.0 : 0.0;
+        push_sample(kernel, history, &x);
+        truncated_responses(kernel, history, &r[n]);
+    }
+    return r;
+}
+}  // namespace
+
 TEST(TruncatedSum, PrintedPairingImpulseResponseIsTheSampledKernelUntilSL) {
-    // Eq. 6.3 as printed: one unit sample at step 0, zeros after, gives Phi'(n ds) ds for n ds <= s_L, then 0.
+    // Eq. 6.3 as printed: Phi'(n ds) ds for n ds <= s_L, then 0.
     const aero::IndicialFunction phi({{-0.392, 0.008}, {-3.653, 1.155}});
     const double ds = 0.1, sL = 2.0;
     const aero::TruncatedSumKernel kernel({phi}, ds, sL, aero::KernelEvaluation::on_the_fly, aero::ThesisPairing::printed);
     EXPECT_EQ(kernel.lag_count(), 21u);  // k_L + 1
-    aero::TruncatedHistory history;
+    const auto r = impulse_response(kernel);
     for (int n = 0; n < 40; ++n) {
-        const double x = n == 0 ? 1.0 : 0.0;
-        push_sample(kernel, history, &x);
-        double r = 0.0;
-        truncated_responses(kernel, history, &r);
         const double expected = n == 0 ? phi.initial_value() + phi.derivative(0.0) * ds
                                        : (n <= 20 ? phi.derivative(n * ds) * ds : 0.0);
-        EXPECT_NEAR(r, expected, 1e-15) << "n = " << n;
+        EXPECT_NEAR(r[static_cast<std::size_t>(n)], expected, 1e-15) << "n = " << n;
     }
 }
 
@@ -33,15 +43,11 @@ TEST(TruncatedSum, ProgramPairingImpulseResponseIsTheKernelOneStepLaterOverNSamp
     const double ds = 0.1, sL = 2.0;
     const aero::TruncatedSumKernel kernel({phi}, ds, sL, aero::KernelEvaluation::tabulated);
     EXPECT_EQ(kernel.lag_count(), 20u);  // N
-    aero::TruncatedHistory history;
+    const auto r = impulse_response(kernel);
     for (int n = 0; n < 40; ++n) {
-        const double x = n == 0 ? 1.0 : 0.0;
-        push_sample(kernel, history, &x);
-        double r = 0.0;
-        truncated_responses(kernel, history, &r);
         const double expected = n == 0 ? phi.initial_value() + phi.derivative(ds) * ds
                                        : (n < 20 ? phi.derivative((n + 1) * ds) * ds : 0.0);
-        EXPECT_NEAR(r, expected, 1e-15) << "n = " << n;
+        EXPECT_NEAR(r[static_cast<std::size_t>(n)], expected, 1e-15) << "n = " << n;
     }
 }
 

@@ -1,8 +1,10 @@
-/* windloads client, C interface (for solvers in C, or Fortran through iso_c_binding).
+/* windloads client, C interface (for solvers in C, or Fortran through iso_c_binding: the module
+ * windloads_client in windloads/windloads_client.f90).
  * Same semantics as windloads/client.hpp.  Motions: 4 doubles per section (h, hdot, alpha,
  * alphadot; h down, alpha nose-up); loads: 3 doubles per section (drag, lift down, moment
- * nose-up, per unit span).  Functions return 0 on success, 1 on a timeout (a section did not
- * answer), 2 on any other error; wl_client_last_error says what. */
+ * nose-up, per unit span).  Functions return WL_OK (0) on success, WL_TIMEOUT (1) on a timeout
+ * (a section did not answer), WL_ERROR (2) on any other error; wl_client_last_error says what.
+ * A load the section model rejected (a motion it cannot take) is NaN. */
 #ifndef WINDLOADS_CLIENT_H
 #define WINDLOADS_CLIENT_H
 
@@ -12,8 +14,14 @@ extern "C" {
 
 typedef struct wl_client wl_client;
 
-/* dds_config may be NULL (default configuration); NULL is returned on failure. */
+enum { WL_OK = 0, WL_TIMEOUT = 1, WL_ERROR = 2 };
+
+/* dds_config may be NULL (default configuration); timeout_s <= 0: 30 s.  NULL is returned on
+ * failure, and wl_client_create_error says why. */
 wl_client* wl_client_create(int n_sections, const int* section_ids, int domain, const char* dds_config, double timeout_s);
+/* Why the last wl_client_create of this thread failed ("" after one that succeeded).  The text
+ * is valid until the thread's next wl_client_create. */
+const char* wl_client_create_error(void);
 int wl_client_wait_for_sections(wl_client* c, double timeout_s);
 int wl_client_exchange(wl_client* c, long long step, int iteration, double time, const double* motions, double* loads);
 int wl_client_commit(wl_client* c, long long step, double* loads);

@@ -12,6 +12,9 @@ struct wl_client {
 };
 
 namespace {
+// Per thread: a failed wl_client_create has no client to keep its message in.
+thread_local std::string create_error;
+
 template <typename F>
 int guarded(wl_client* c, F&& f) {
     if (!c) return 2;
@@ -41,7 +44,12 @@ void copy_loads(const std::vector<windloads::SectionLoad>& loads, double* out) {
 extern "C" {
 
 wl_client* wl_client_create(int n_sections, const int* section_ids, int domain, const char* dds_config, double timeout_s) {
-    if (n_sections <= 0 || !section_ids) return nullptr;
+    create_error.clear();
+    if (n_sections <= 0 || !section_ids) {
+        create_error = "wl_client_create: at least one section id is needed (n_sections " + std::to_string(n_sections) +
+                       (section_ids ? ")" : ", section_ids NULL)");
+        return nullptr;
+    }
     try {
         windloads::ClientOptions o;
         o.domain = domain;
@@ -51,10 +59,16 @@ wl_client* wl_client_create(int n_sections, const int* section_ids, int domain, 
         c->client = std::make_unique<windloads::Client>(std::vector<int>(section_ids, section_ids + n_sections), o);
         c->n = static_cast<std::size_t>(n_sections);
         return c.release();
+    } catch (const std::exception& e) {
+        create_error = e.what();
+        return nullptr;
     } catch (...) {
+        create_error = "wl_client_create: unknown error";
         return nullptr;
     }
 }
+
+const char* wl_client_create_error(void) { return create_error.c_str(); }
 
 int wl_client_wait_for_sections(wl_client* c, double timeout_s) {
     return guarded(c, [&] { c->client->wait_for_sections(timeout_s); });

@@ -14,8 +14,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Fortran (Debian's gfortran): the client's module windloads_client and the example solver in it.
+enable_language(Fortran)
+
 option(WINDLOADS_WERROR "Treat warnings as errors" ON)
-add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+add_compile_options("$<$<COMPILE_LANGUAGE:C,CXX>:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion;-Wno-sign-conversion>"
+                    "$<$<COMPILE_LANGUAGE:Fortran>:-Wall;-Wextra;-pedantic;-std=f2018>")
 if(WINDLOADS_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -170,11 +174,21 @@ add_executable(windloads-solver src/tools/solver_main.cpp)
 target_link_libraries(windloads-solver PRIVATE windloads_client windloads_structure windloads_cli)
 add_executable(windloads-flutter src/tools/flutter_main.cpp)
 target_link_libraries(windloads-flutter PRIVATE windloads_structure windloads_cli)
+# The example solvers on the C client, in C and in Fortran (the module compiled with it, as a
+# user compiles it: its source is installed, a .mod file would fit one compiler version only).
+# No contraction into fused multiply-adds: the two equal each other bit for bit on any target.
 add_executable(windloads-client-example src/client/example_client.c)
 target_link_libraries(windloads-client-example PRIVATE windloads_client_c m)
+add_executable(windloads-fortran-example include/windloads/windloads_client.f90 src/client/example_solver.f90)
+target_link_libraries(windloads-fortran-example PRIVATE windloads_client_c)
+set_target_properties(windloads-fortran-example PROPERTIES Fortran_MODULE_DIRECTORY ${PROJECT_BINARY_DIR}/private/fortran)
+foreach(example windloads-client-example windloads-fortran-example)
+  target_compile_options(${example} PRIVATE -ffp-contract=off)
+endforeach()
 
 set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-solver
-    windloads-validate windloads-fit windloads-flutter windloads-bench windloads-client-example)
+    windloads-validate windloads-fit windloads-flutter windloads-bench windloads-client-example
+    windloads-fortran-example)
 
 # ---------------------------------------------------------------------------------------------
 # Install: cmake --install build --prefix P
@@ -190,6 +204,7 @@ install(DIRECTORY launch_scripts/ DESTINATION ${windloads_datadir}/launch_script
 configure_file(cmake/installed.sh.in ${PROJECT_BINARY_DIR}/installed.sh @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/installed.sh DESTINATION ${windloads_datadir}/launch_scripts)
 install(FILES src/client/example_client.c DESTINATION ${windloads_datadir}/examples/c)
+install(FILES src/client/example_solver.f90 DESTINATION ${windloads_datadir}/examples/fortran)
 
 # The CMake package: find_package(windloads 0.2 CONFIG REQUIRED) -> windloads::client, ...
 install(EXPORT windloadsTargets NAMESPACE windloads:: DESTINATION ${windloads_cmakedir})

@@ -5,7 +5,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 
-packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libyaml-cpp-dev
+packages=(build-essential gfortran cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libyaml-cpp-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-scipy)
 missing=()
 for p in "${packages[@]}"; do

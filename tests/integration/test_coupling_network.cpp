@@ -1,5 +1,6 @@
 // A structural solver coupled to real section processes over DDS: implicit coupling, rollback,
-// a section killed and restarted from its checkpoint, flutter onset, the C client example.
+// a section killed and restarted from its checkpoint, flutter onset.  (The C and Fortran example
+// solvers: test_client_examples.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -255,13 +256,4 @@ TEST(CouplingNetwork, FlutterOnsetOverDdsWithinTwoPercentOfTheFrequencyDomain) {
     ASSERT_LT(damping[1], 0.0);
     const double onset = speeds[0] + (speeds[1] - speeds[0]) * damping[0] / (damping[0] - damping[1]);
     EXPECT_NEAR(onset / fd.speed, 1.0, 0.02) << "time domain " << onset << " m/s, frequency domain " << fd.speed;
-}
-
-TEST(CouplingNetwork, MinimalCClientRuns) {
-    CoupledRun r("cexample", 56, {{"akashi", 30.0}}, 10);
-    Process section(r.section(1), r.log("s1"));
-    Process example({kBin + "/windloads-client-example", "56"}, r.log("example"));
-    EXPECT_TRUE(Process::exited_with(example.wait(120), 0)) << example.log();
-    EXPECT_NE(example.log().find("final rotation"), std::string::npos) << example.log();
-    EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
 }

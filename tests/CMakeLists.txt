@@ -27,14 +27,22 @@ gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOU
 
 add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp
   integration/test_fit_tool.cpp integration/test_coupling_network.cpp integration/test_multihost.cpp
-  integration/test_security.cpp integration/test_restarts.cpp)
-target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds windloads_client windloads_structure
-  GTest::gtest_main)
+  integration/test_security.cpp integration/test_restarts.cpp integration/test_client_examples.cpp)
+target_link_libraries(windloads-integration-tests PRIVATE windloads_tools windloads_dds windloads_client windloads_client_c
+  windloads_structure GTest::gtest_main)
 target_compile_definitions(windloads-integration-tests PRIVATE
   WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WINDLOADS_BIN_DIR="$<TARGET_FILE_DIR:windloads-section>")
-add_dependencies(windloads-integration-tests windloads-section windloads-motion windloads-record
+# The Fortran module's calls beyond what the example solver makes (test_client_examples.cpp runs it).
+add_executable(windloads-fortran-module-check integration/fortran_module_check.f90
+  ${PROJECT_SOURCE_DIR}/include/windloads/windloads_client.f90)
+target_link_libraries(windloads-fortran-module-check PRIVATE windloads_client_c)
+set_target_properties(windloads-fortran-module-check PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:windloads-section>
+  Fortran_MODULE_DIRECTORY ${PROJECT_BINARY_DIR}/private/fortran-module-check)  # not the example's: both build at once
+
+add_dependencies(windloads-integration-tests windloads-fortran-module-check windloads-section windloads-motion windloads-record
                  windloads-validate windloads-bench windloads-fit windloads-gust
-                 windloads-solver windloads-flutter windloads-client-example)
+                 windloads-solver windloads-flutter windloads-client-example windloads-fortran-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)

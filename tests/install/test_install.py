@@ -103,7 +103,8 @@ def test_nothing_installed_points_back_at_the_build_or_source_tree(moved_prefix)
         else:
             for tree in (str(BUILD), str(SOURCE)):
                 assert tree.encode() not in data, f"{path} names {tree}"
-    for header in ("client.hpp", "client.h", "aero/section_model.hpp", "config/search_path.hpp", "version.hpp"):
+    for header in ("client.hpp", "client.h", "windloads_client.f90", "aero/section_model.hpp", "config/search_path.hpp",
+                   "version.hpp"):
         assert (moved_prefix / "include/windloads" / header).is_file(), header
     assert not (moved_prefix / "include/windloads/dds").exists()  # the DDS layer stays private
     assert (moved_prefix / "share/windloads/config/decks/akashi.yaml").is_file()
@@ -148,7 +149,7 @@ def test_a_cmake_project_finds_the_package_and_its_solver_matches_the_model(move
     assert "largest relative difference from the in-process model" in report, report  # <= 1e-12, else exit 1
 
 
-def test_a_makefile_with_pkg_config_builds_a_c_solver_that_gets_the_same_loads(moved_prefix, cmake_solver, nodes,
+def test_a_makefile_with_pkg_config_builds_c_and_fortran_solvers_that_get_the_same_loads(moved_prefix, cmake_solver, nodes,
                                                                                 tmp_path):
     work = tmp_path / "c"
     shutil.copytree(HERE / "pkgconfig_consumer", work)
@@ -164,8 +165,13 @@ def test_a_makefile_with_pkg_config_builds_a_c_solver_that_gets_the_same_loads(m
     assert run(["make", "-C", work], tmp_path / "make.log", env=env) == 0, (tmp_path / "make.log").read_text()
 
     from_c = drive_section(nodes, moved_prefix, tmp_path / "c_run", 132, 200, [work / "pitch_solver", 132, 200])
+    from_f = drive_section(nodes, moved_prefix, tmp_path / "f_run", 135, 200, [work / "pitch_solver_f", 135, 200])
     from_cpp = drive_section(nodes, moved_prefix, tmp_path / "cpp_run", 133, 200, [cmake_solver, 133, 200, 40.0, 100.0])
-    assert from_c == from_cpp  # bit for bit: the same section, the same motions; the C++ one checked the model
+    # Bit for bit: the same section, the same motions (the C++ program checked them against the
+    # model); the Fortran program writes 18 significant digits, which read back to the same doubles.
+    assert from_c == from_cpp
+    assert [[float(v) for v in line.split(",")] for line in from_f[1:]] == \
+           [[float(v) for v in line.split(",")] for line in from_c[1:]]
 
 
 def test_the_moved_tree_runs_a_span_by_name_from_a_users_folder(moved_prefix, tmp_path):

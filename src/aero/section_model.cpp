@@ -28,6 +28,7 @@ namespace {
 // Steps that differ by less than this relative amount are one step size: time stamps carry
 // rounding (t ~ 1e3 s in doubles is good to ~1e-13 s), far below any physical difference.
 constexpr double kSameStepTolerance = 1e-9;
+constexpr double kQuadraticStepRatio = 2.0;  // quadratic input for steps within this factor of the previous
 constexpr double kMinimumStep = 1e-12;  // [semichords]
 constexpr double kMaximumRotation = 2.0 * 3.14159265358979323846;  // [rad] from the static angle
 constexpr double kMaximumDisplacement = 1e4;                          // [m]
@@ -113,13 +114,19 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
 
     if (p_.scheme == MemoryScheme::exact) {
         if (state.started) {
-            const double previous = state.last_step;  // 0 on the second sample: linear weights
+            // Quadratic input only where its weights stay bounded.  Its weight on the last input
+            // difference grows like 1/r (r = previous step / this step): after a jump in the
+            // input, r = 0.01 gave 17 times the step's load, r = 0.001 168 times (issue 14).
+            // Within a factor kQuadraticStepRatio a step input's loads stay within 13% of the
+            // piecewise-linear input's peak; outside it, and next to a flagged discontinuity,
+            // linear (previous = 0).  Uniform steps, as in the accuracy tables, stay quadratic.
+            const double ratio = state.last_step / ds;  // 0 on the second sample: linear
+            const bool quadratic = !in.discontinuous && state.linear_steps_left == 0 && ratio >= 1.0 / kQuadraticStepRatio &&
+                                   ratio <= kQuadraticStepRatio;
+            const double previous = quadratic ? state.last_step : 0.0;
             if (!same_step(ds, state.weights_step) || !same_step(previous, state.weights_previous_step)) {
-                // The quadratic through samples spaced 1000 times unevenly is ill-conditioned: linear then.
-                const double ratio = previous / ds;
-                const bool even_enough = ratio > 1e-3 && ratio < 1e3;
                 for (std::size_t c = 0; c < channel_count; ++c) {
-                    state.weights[c] = step_weights(functions_[c], ds, even_enough ? previous : 0.0, p_.interpolation);
+                    state.weights[c] = step_weights(functions_[c], ds, previous, p_.interpolation);
                 }
                 state.weights_step = ds;
                 state.weights_previous_step = previous;
@@ -155,6 +162,7 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
     }
 
     state.started = true;
+    state.linear_steps_left = in.discontinuous ? 2 : std::max(0, state.linear_steps_left - 1);
     state.last_step = ds;
     state.time = in.time;
     ++state.steps;

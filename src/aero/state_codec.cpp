@@ -7,7 +7,7 @@ namespace windloads::aero {
 
 namespace {
 constexpr std::uint32_t kMagic = 0x4B434C57;  // "WLCK"
-constexpr std::uint32_t kVersion = 2;  // 2: the thesis scheme's running sums (s_L infinite)
+constexpr std::uint32_t kVersion = 2;  // 2: the thesis scheme's running sums, linear steps after a discontinuity
 
 struct Writer {
     std::vector<std::uint8_t> out;
@@ -63,6 +63,7 @@ void plain_fields(State& s, F&& f) {
     f(s.last_step);
     f(s.weights_step);
     f(s.weights_previous_step);
+    f(s.linear_steps_left);
     f(s.weights);
     f(s.history.newest);
     f(s.history.stored);

@@ -99,7 +99,9 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
         extra |= windloads_LOAD_STEP_GAP;
         ++counters_.step_gaps;
     }
-    const auto input = section_input(m, u, w);
+    auto input = section_input(m, u, w);
+    // A gap or a zero gust in place of the field: the input may jump here (linear input around it).
+    input.discontinuous = (extra & (windloads_LOAD_STEP_GAP | windloads_LOAD_GUST_UNAVAILABLE)) != 0;
     const double start = now_seconds();
     const auto loads = m.iteration == windloads_MOTION_EXPLICIT ? model_.step(state_, input) : model_.trial(state_, input);
     const double compute = now_seconds() - start;

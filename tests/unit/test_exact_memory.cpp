@@ -89,7 +89,10 @@ TEST(ExactMemory, VariableTimeStepsGiveTheAnalyticHarmonicResponse) {
     // Akashi section driven by alpha = cos(k s) with random time steps taken from the time stamps.
     // Each memory term is a weighted mean of the interpolated input with total weight |a_j|, so the
     // interpolation error bounds the response error: h^2 k^2 / 8 for linear, k^3 h_max^3 / 12 for
-    // the quadratic through the previous sample (|(u + r) u (u - 1)| <= (1 + r)/4 on [0, 1]).
+    // the quadratic through the previous sample (|(u + r) u (u - 1)| <= (1 + r)/4 on [0, 1]).  The
+    // quadratic is used for steps within a factor 2 of the previous one (jittered steps): then its
+    // bound holds; with steps from 0.001 to 0.05 (ratios up to 50) it falls back to linear input
+    // where the steps are uneven, and the linear bound holds for both.
     const auto deck = test_support::shipped_deck("akashi");
     double weight = 0.0;
     for (const auto* f : {&deck.lift_alpha, &deck.moment_alpha}) {
@@ -98,18 +101,25 @@ TEST(ExactMemory, VariableTimeStepsGiveTheAnalyticHarmonicResponse) {
         weight = std::max(weight, sum);
     }
     const double k = 0.5, h_max = 0.05;
-    for (auto interpolation : {InputInterpolation::linear, InputInterpolation::quadratic}) {
+    const struct {
+        InputInterpolation interpolation;
+        double h_min;  // steps uniform in [h_min, h_max]
+        double bound;
+    } cases[] = {
+        {InputInterpolation::linear, 0.001, weight * h_max * h_max * k * k / 8.0},
+        {InputInterpolation::quadratic, 0.001, weight * h_max * h_max * k * k / 8.0},
+        {InputInterpolation::quadratic, 0.026, weight * k * k * k * h_max * h_max * h_max / 12.0},  // ratios <= 1.92
+    };
+    for (const auto& c : cases) {
         aero::SectionParameters p;
         p.deck = deck;
         p.mean_wind_speed = 30.0;
-        p.interpolation = interpolation;
+        p.interpolation = c.interpolation;
         const aero::SectionModel model(p);
         const double B = deck.width, U = p.mean_wind_speed;
         const double qB = model.dynamic_pressure() * B;
-        const double bound = weight * (interpolation == InputInterpolation::linear ? h_max * h_max * k * k / 8.0
-                                                                                   : k * k * k * h_max * h_max * h_max / 12.0);
         std::mt19937_64 rng(7);
-        std::uniform_real_distribution<double> step(0.001, h_max);
+        std::uniform_real_distribution<double> step(c.h_min, h_max);
         auto state = model.initial_state();
         double s = 0.0, worst = 0.0;
         for (int n = 0; n < 20000; ++n) {
@@ -131,6 +141,7 @@ TEST(ExactMemory, VariableTimeStepsGiveTheAnalyticHarmonicResponse) {
                                              analytic(deck.moment_alpha)));
         }
         EXPECT_GT(s, 400.0);
-        EXPECT_LE(worst, bound) << (interpolation == InputInterpolation::linear ? "linear" : "quadratic");
+        EXPECT_LE(worst, c.bound) << (c.interpolation == InputInterpolation::linear ? "linear" : "quadratic") << ", steps from "
+                                  << c.h_min;
     }
 }

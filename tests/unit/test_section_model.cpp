@@ -343,3 +343,96 @@ TEST(SectionModel, ImplausibleInputsAndVanishingStepsAreRejectedAndLeaveStateCle
         ASSERT_TRUE(test_support::same_bits(model.step(state, busy_input(model, n)), model.step(clean, busy_input(model, n))));
     }
 }
+
+namespace {
+// The buffeting lift of an Akashi section (U = 40 m/s) fed a vertical gust w(s) at the samples s,
+// with quadratic or linear input between them; discontinuous marks samples flagged as jumps.
+std::vector<double> gust_lift(const std::vector<double>& s, const std::vector<double>& w, aero::InputInterpolation interpolation,
+                              const std::vector<bool>& discontinuous = {}) {
+    auto p = akashi_section();
+    p.interpolation = interpolation;
+    const aero::SectionModel model(p);
+    auto state = model.initial_state();
+    std::vector<double> lift;
+    for (std::size_t n = 0; n < s.size(); ++n) {
+        aero::SectionInput in;
+        in.time = time_at(model, s[n]);
+        in.w = w[n];
+        in.discontinuous = !discontinuous.empty() && discontinuous[n];
+        const auto loads = model.step(state, in);
+        EXPECT_TRUE(loads.valid());
+        lift.push_back(loads.buffeting.lift);
+    }
+    return lift;
+}
+
+double largest(const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v) m = std::max(m, std::abs(x));
+    return m;
+}
+}  // namespace
+
+// Issue 14: a gust step 0 -> 1 m/s between samples at s = 1.0 and 1.0002, then ds = 0.1.  The
+// quadratic through the short previous step overshot to -488 times the quasi-steady scale (the
+// piecewise-linear input's exact response: 7) and was still 4.4% low at s = 5.  The quadratic is
+// now used only for steps within a factor 2 of the previous one: the loads are the linear ones
+// to within 13% of their peak at every sample, and equal them once the jump is past.
+TEST(SectionModel, AJumpAfterAShortStepDoesNotMakeTheQuadraticOvershoot) {
+    std::vector<double> s, w;
+    for (int n = 0; n <= 10; ++n) s.push_back(0.1 * n);
+    s.push_back(1.0002);
+    for (int n = 1; n <= 100; ++n) s.push_back(1.0002 + 0.1 * n);
+    for (double si : s) w.push_back(si > 1.0001 ? 1.0 : 0.0);
+    const auto quadratic = gust_lift(s, w, aero::InputInterpolation::quadratic);
+    const auto linear = gust_lift(s, w, aero::InputInterpolation::linear);
+    const double peak = largest(linear);
+    for (std::size_t n = 0; n < s.size(); ++n) {
+        EXPECT_LE(std::abs(quadratic[n] - linear[n]), 0.13 * peak) << "s = " << s[n];
+        if (s[n] >= 5.0) {
+            EXPECT_NEAR(quadratic[n], linear[n], 1e-9 * peak) << "s = " << s[n];
+        }
+    }
+}
+
+// Step inputs at random samples, with steps whose ratios range from 1e-3 to 1e3: never a load
+// beyond the piecewise-linear input's by more than 13% of its peak.
+TEST(SectionModel, StepInputsWithUnevenStepsStayWithinTheLinearResponse) {
+    std::mt19937_64 rng(14);
+    std::uniform_real_distribution<double> decade(-3.0, 3.0), unit(0.0, 1.0);
+    for (int trial = 0; trial < 20; ++trial) {
+        std::vector<double> s{0.0}, w{0.0};
+        double level = 0.0;
+        for (int n = 1; n < 400; ++n) {
+            s.push_back(s.back() + 0.05 * std::pow(10.0, decade(rng)) / 10.0);
+            if (unit(rng) < 0.05) level = unit(rng) < 0.5 ? 0.0 : 2.0 * unit(rng) - 1.0;  // a jump
+            w.push_back(level);
+        }
+        const auto quadratic = gust_lift(s, w, aero::InputInterpolation::quadratic);
+        const auto linear = gust_lift(s, w, aero::InputInterpolation::linear);
+        const double peak = largest(linear);
+        for (std::size_t n = 0; n < s.size(); ++n) {
+            ASSERT_LE(std::abs(quadratic[n] - linear[n]), 0.13 * peak) << "trial " << trial << ", sample " << n;
+        }
+    }
+}
+
+// A sample flagged discontinuous (a step gap, a zero-gust fallback) is integrated with linear
+// input, and so are the next two steps, whose quadratic would reach back to it: from rest, a
+// jump at a flagged sample gives the linear scheme's loads (to rounding: the weights are made
+// for each step's own ds, from its time stamps); the same jump unflagged differs by the
+// quadratic's 5%.
+TEST(SectionModel, AFlaggedDiscontinuityIsIntegratedWithLinearInput) {
+    std::vector<double> s, w;
+    std::vector<bool> flagged;
+    for (int n = 0; n < 60; ++n) {
+        s.push_back(0.1 * n);
+        w.push_back(n >= 20 ? 1.0 : 0.0);
+        flagged.push_back(n == 20);
+    }
+    const auto with_flag = gust_lift(s, w, aero::InputInterpolation::quadratic, flagged);
+    const auto without = gust_lift(s, w, aero::InputInterpolation::quadratic);
+    const auto linear = gust_lift(s, w, aero::InputInterpolation::linear);
+    for (std::size_t n = 0; n < s.size(); ++n) EXPECT_NEAR(with_flag[n], linear[n], 1e-12 * largest(linear)) << "n = " << n;
+    EXPECT_GT(std::abs(without[20] - linear[20]), 0.03 * std::abs(linear[20]));
+}

@@ -34,7 +34,8 @@ bool same_bits(const T& a, const T& b) {
 inline bool same_bits(const aero::SectionState& a, const aero::SectionState& b) {
     return a.started == b.started && a.steps == b.steps && same_bits(a.time, b.time) && same_bits(a.memory, b.memory) &&
            same_bits(a.last_step, b.last_step) && same_bits(a.weights_step, b.weights_step) &&
-           same_bits(a.weights_previous_step, b.weights_previous_step) && same_bits(a.weights, b.weights) &&
+           same_bits(a.weights_previous_step, b.weights_previous_step) &&
+           a.linear_steps_left == b.linear_steps_left && same_bits(a.weights, b.weights) &&
            a.history.newest == b.history.newest && a.history.stored == b.history.stored &&
            a.history.sums.size() == b.history.sums.size() &&
            (a.history.sums.empty() ||

@@ -72,6 +72,10 @@ struct SectionInput {
     double alphadot = 0.0;  // [rad/s]; the indicial model takes alpha's history, this is checked only
     double u = 0.0;         // along-wind gust [m/s], downwind
     double w = 0.0;         // vertical gust [m/s], positive up
+    // The input may jump at this sample: a step gap before it, or a substituted value (a zero-gust
+    // fallback).  The steps whose quadratic input would reach this sample (this one and the next
+    // two) are integrated with linear input, which a jump cannot make overshoot.
+    bool discontinuous = false;
 };
 
 struct LoadVector {
@@ -117,7 +121,8 @@ struct SectionState {
     // Exact scheme: weights for the step sizes (ds, previous ds) they were made for, reused
     // while the steps do not change.
     double weights_step = -1.0;
-    double weights_previous_step = -1.0;
+    double weights_previous_step = -1.0;  // 0: linear weights
+    int linear_steps_left = 0;            // steps still integrated with linear input after a discontinuity
     std::array<StepWeights, channel_count> weights{};
     TruncatedHistory history;  // thesis scheme only; empty otherwise
 };

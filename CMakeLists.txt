@@ -176,6 +176,10 @@ target_link_libraries(windloads-client-example PRIVATE windloads_client_c m)
 set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-solver
     windloads-validate windloads-fit windloads-flutter windloads-bench windloads-client-example)
 
+# The Python package (import windloads): build/python/windloads/, installed into the prefix's
+# dist-packages (python/CMakeLists.txt).
+add_subdirectory(python)
+
 # ---------------------------------------------------------------------------------------------
 # Install: cmake --install build --prefix P
 install(TARGETS ${windloads_executables} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

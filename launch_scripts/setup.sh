@@ -6,7 +6,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 
 packages=(build-essential cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libyaml-cpp-dev
-          libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-scipy)
+          libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-scipy
+          pybind11-dev python3-dev python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

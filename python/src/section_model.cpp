@@ -1,0 +1,283 @@
+// windloads.SectionModel's C++ half: an aero::SectionModel with the state it owns.  step, trial
+// and run call SectionModel::step / trial exactly as a C++ loop does; the loads go out packed in
+// one float64 array (16 rows, see kRows) and a uint32 status array, which windloads/_results.py
+// turns into the Loads object users see.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <cmath>
+#include <filesystem>
+#include <mutex>
+
+#include "aero/state_codec.hpp"
+#include "deck.hpp"
+#include "span.hpp"
+#include "windloads/aero/section_model.hpp"
+#include "windloads/config/deck_loader.hpp"
+
+namespace windloads::python {
+
+namespace {
+
+// Rows of the packed loads: total, quasi-static, self-excited, buffeting, nodal (drag, lift,
+// moment each), effective angle.  windloads/_results.py reads them in this order.
+constexpr py::ssize_t kRows = 16;
+
+inline void pack(const aero::SectionLoads& l, double* v, py::ssize_t stride) {
+    const aero::LoadVector* parts[] = {&l.total, &l.quasi_static, &l.self_excited, &l.buffeting, &l.nodal};
+    for (py::ssize_t p = 0; p < 5; ++p) {
+        v[(3 * p) * stride] = parts[p]->drag;
+        v[(3 * p + 1) * stride] = parts[p]->lift;
+        v[(3 * p + 2) * stride] = parts[p]->moment;
+    }
+    v[15 * stride] = l.effective_angle;
+}
+
+const char* const kInputNames[] = {"time", "h", "hdot", "alpha", "alphadot", "u", "w"};
+
+// The first non-finite field of a sample (the model flagged one), for the message.
+const char* non_finite_field(const aero::SectionInput& in) {
+    const double fields[] = {in.time, in.h, in.hdot, in.alpha, in.alphadot, in.u, in.w};
+    for (int i = 0; i < 7; ++i) {
+        if (!std::isfinite(fields[i])) return kInputNames[i];
+    }
+    return "an input";
+}
+
+std::string number_text(double x) { return std::string(py::str(py::float_(x))); }
+
+struct State {
+    aero::SectionState state;
+    std::uint64_t fingerprint;
+};
+
+struct Model {
+    Model(aero::SectionParameters p, std::shared_ptr<Deck> d)
+        : model(std::move(p)), state(model.initial_state()), fingerprint(aero::state_fingerprint(model.parameters())),
+          deck(std::move(d)) {}
+    aero::SectionModel model;
+    aero::SectionState state;
+    std::uint64_t fingerprint;
+    std::shared_ptr<Deck> deck;
+    // run() steps with the GIL released: another thread's call waits here instead of racing.
+    std::mutex busy;
+};
+
+std::shared_ptr<Deck> deck_argument(const py::handle& value) {
+    if (py::isinstance<Deck>(value)) return value.cast<std::shared_ptr<Deck>>();
+    if (py::isinstance<py::str>(value) || py::hasattr(value, "__fspath__")) {
+        return std::make_shared<Deck>(Deck{config::load_deck(value.cast<std::filesystem::path>().string())});
+    }
+    throw py::value_error("deck: expected a windloads.Deck, a deck name or a path");
+}
+
+py::tuple one_sample(Model& m, double time, double h, double hdot, double alpha, double alphadot, double u, double w, bool commit) {
+    const aero::SectionInput in{time, h, hdot, alpha, alphadot, u, w};
+    aero::SectionLoads l;
+    {
+        std::lock_guard<std::mutex> lock(m.busy);
+        l = commit ? m.model.step(m.state, in) : m.model.trial(m.state, in);
+    }
+    if (l.status & aero::status::non_finite_input) {
+        const char* name = non_finite_field(in);
+        const double fields[] = {time, h, hdot, alpha, alphadot, u, w};
+        double value = 0.0;
+        for (int i = 0; i < 7; ++i) {
+            if (std::string(kInputNames[i]) == name) value = fields[i];
+        }
+        throw py::value_error(std::string(name) + " is " + number_text(value) +
+                              ": every input of a step must be finite (the state is unchanged)");
+    }
+    py::array_t<double> values(kRows);
+    pack(l, values.mutable_data(), 1);
+    return py::make_tuple(values, l.status);
+}
+
+py::tuple run(Model& m, const py::handle& time_value, const py::handle& h_value, const py::handle& hdot_value,
+              const py::handle& alpha_value, const py::handle& alphadot_value, const py::handle& u_value,
+              const py::handle& w_value, const py::handle& values_out, const py::handle& status_out) {
+    const auto time = vector_argument(time_value, "time");
+    const py::ssize_t n = time.shape(0);
+    const auto h = vector_argument(h_value, "h", n, "time");
+    const auto hdot = vector_argument(hdot_value, "hdot", n, "time");
+    const auto alpha = vector_argument(alpha_value, "alpha", n, "time");
+    const auto alphadot = vector_argument(alphadot_value, "alphadot", n, "time");
+    const bool has_u = !u_value.is_none(), has_w = !w_value.is_none();
+    const auto u = has_u ? vector_argument(u_value, "u", n, "time") : DoubleArray();
+    const auto w = has_w ? vector_argument(w_value, "w", n, "time") : DoubleArray();
+
+    // The outputs: given (reused by a caller that runs many histories) or new.
+    py::array_t<double, py::array::c_style> values;
+    py::array_t<std::uint32_t, py::array::c_style> status;
+    if (values_out.is_none() != status_out.is_none()) throw py::value_error("out: give both arrays of a Loads, or neither");
+    if (values_out.is_none()) {
+        values = py::array_t<double, py::array::c_style>({kRows, n});
+        status = py::array_t<std::uint32_t, py::array::c_style>(n);
+    } else {
+        values = py::array_t<double, py::array::c_style>::ensure(values_out);
+        status = py::array_t<std::uint32_t, py::array::c_style>::ensure(status_out);
+        if (!values || !status || values.ptr() != values_out.ptr() || status.ptr() != status_out.ptr() || values.ndim() != 2 ||
+            values.shape(0) != kRows || values.shape(1) != n || status.ndim() != 1 || status.shape(0) != n || !values.writeable() ||
+            !status.writeable()) {
+            PyErr_Clear();
+            throw py::value_error("out: expected the Loads of an earlier run of " + std::to_string(n) + " steps");
+        }
+    }
+
+    const double *t = time.data(), *ph = h.data(), *phdot = hdot.data(), *pa = alpha.data(), *pad = alphadot.data();
+    const double* pu = has_u ? u.data() : nullptr;
+    const double* pw = has_w ? w.data() : nullptr;
+    double* v = values.mutable_data();
+    std::uint32_t* st = status.mutable_data();
+    py::ssize_t bad = -1;
+    aero::SectionInput bad_input;
+    {
+        py::gil_scoped_release release;
+        std::lock_guard<std::mutex> lock(m.busy);
+        // A non-finite input: the whole call has no effect (the model leaves its state untouched
+        // at that sample; the earlier samples are undone from this copy).
+        const aero::SectionState before = m.state;
+        for (py::ssize_t i = 0; i < n; ++i) {
+            const aero::SectionInput in{t[i], ph[i], phdot[i], pa[i], pad[i], pu ? pu[i] : 0.0, pw ? pw[i] : 0.0};
+            const auto l = m.model.step(m.state, in);
+            if (l.status & aero::status::non_finite_input) {
+                bad = i;
+                bad_input = in;
+                m.state = before;
+                break;
+            }
+            pack(l, v + i, n);
+            st[i] = l.status;
+        }
+    }
+    if (bad >= 0) {
+        const char* name = non_finite_field(bad_input);
+        const double fields[] = {bad_input.time, bad_input.h, bad_input.hdot, bad_input.alpha, bad_input.alphadot, bad_input.u,
+                                 bad_input.w};
+        double value = 0.0;
+        for (int i = 0; i < 7; ++i) {
+            if (std::string(kInputNames[i]) == name) value = fields[i];
+        }
+        throw py::value_error(std::string(name) + "[" + std::to_string(bad) + "] is " + number_text(value) +
+                              ": every input must be finite (nothing was run, the state is unchanged)");
+    }
+    return py::make_tuple(values, status);
+}
+
+const char* kStateDoc = R"doc(
+A copy of a SectionModel's state (opaque): model.state() takes one, model.restore(state) puts it
+back (a checkpoint is a copy, a rollback an assignment).  A state restores only into a model with
+the same deck functions, wind speed, width, static angle and scheme.
+
+Attributes: steps (samples committed), time [s] of the last committed sample, started.
+)doc";
+
+}  // namespace
+
+void init_section_model(py::module_& module) {
+    py::class_<State>(module, "SectionState", kStateDoc)
+        .def_property_readonly("steps", [](const State& s) { return s.state.steps; }, "Samples committed.")
+        .def_property_readonly("time", [](const State& s) { return s.state.time; }, "Time of the last committed sample [s].")
+        .def_property_readonly("started", [](const State& s) { return s.state.started; }, "True once a sample is committed.")
+        .def("__repr__", [](const State& s) {
+            return "SectionState(steps=" + std::to_string(s.state.steps) + ", time=" + number_text(s.state.time) + ")";
+        });
+
+    using namespace pybind11::literals;
+    py::class_<Model, std::shared_ptr<Model>>(module, "SectionModel")
+        .def(py::init([](const py::handle& deck_value, double mean_wind_speed, double air_density, double static_angle,
+                         double influence_length, const std::string& gust_admittance, bool along_wind_gust_terms,
+                         bool vertical_gust_drag_terms, const std::string& memory, const std::string& interpolation,
+                         const std::string& initial_history, const std::optional<double>& time_step,
+                         const std::optional<double>& thesis_step, double thesis_memory_length, const std::string& thesis_kernel) {
+                 auto deck = deck_argument(deck_value);
+                 aero::SectionParameters p;
+                 p.deck = deck->aero;
+                 p.mean_wind_speed = mean_wind_speed;
+                 p.air_density = air_density;
+                 p.static_angle = static_angle;
+                 p.influence_length = influence_length;
+                 p.gust_admittance = choice_argument(gust_admittance, "gust_admittance", {"wagner_type", "kussner_type"}) == 0
+                                         ? aero::GustAdmittance::wagner_type
+                                         : aero::GustAdmittance::kussner_type;
+                 p.along_wind_gust_terms = along_wind_gust_terms;
+                 p.vertical_gust_drag_terms = vertical_gust_drag_terms;
+                 p.scheme = choice_argument(memory, "memory", {"exact", "thesis"}) == 0 ? aero::MemoryScheme::exact
+                                                                                       : aero::MemoryScheme::thesis_sum;
+                 p.interpolation = choice_argument(interpolation, "interpolation", {"quadratic", "linear"}) == 0
+                                       ? aero::InputInterpolation::quadratic
+                                       : aero::InputInterpolation::linear;
+                 p.initial_history = choice_argument(initial_history, "initial_history", {"rest", "steady"}) == 0
+                                         ? aero::InitialHistory::rest
+                                         : aero::InitialHistory::steady;
+                 if (time_step && thesis_step) throw py::value_error("give time_step or thesis_step, not both");
+                 // The thesis' sum runs at one fixed step ds = 2 U dt / B, computed as a span config does
+                 // (config::section_parameters), so that a model made here equals a section node's.
+                 if (time_step) p.thesis.step = 2.0 * mean_wind_speed * *time_step / p.deck.width;
+                 if (thesis_step) p.thesis.step = *thesis_step;
+                 if (p.scheme == aero::MemoryScheme::thesis_sum && !time_step && !thesis_step) {
+                     throw py::value_error("memory='thesis' needs its fixed step: time_step [s] (ds = 2 U dt / B) or thesis_step (ds)");
+                 }
+                 p.thesis.memory_length = thesis_memory_length;
+                 p.thesis.kernel = choice_argument(thesis_kernel, "thesis_kernel", {"tabulated", "on_the_fly"}) == 0
+                                       ? aero::KernelEvaluation::tabulated
+                                       : aero::KernelEvaluation::on_the_fly;
+                 return std::make_shared<Model>(std::move(p), std::move(deck));
+             }),
+             py::arg("deck"), py::arg("mean_wind_speed"), py::arg("air_density") = 1.225, py::arg("static_angle") = 0.0,
+             py::arg("influence_length") = 1.0, py::arg("gust_admittance") = "wagner_type",
+             py::arg("along_wind_gust_terms") = true, py::arg("vertical_gust_drag_terms") = true, py::arg("memory") = "exact",
+             py::arg("interpolation") = "quadratic", py::arg("initial_history") = "rest", py::arg("time_step") = py::none(),
+             py::arg("thesis_step") = py::none(), py::arg("thesis_memory_length") = 20.0, py::arg("thesis_kernel") = "tabulated")
+        // SectionModel.from_span(span, id) (Python) calls this form, so that it makes the Python class.
+        .def(py::init([](const py::handle& span_value, int id) {
+                const auto span = span_argument(span_value);
+                const auto* s = span->config.section(id);
+                if (!s) throw py::value_error("section: the span " + span->config.file + " has no section " + std::to_string(id));
+                return std::make_shared<Model>(config::section_parameters(span->config, *s), std::make_shared<Deck>(Deck{s->deck}));
+            }), py::kw_only(), py::arg("_span"), py::arg("_section"))
+        .def("_step", [](Model& m, double t, double h, double hdot, double alpha, double alphadot, double u, double w) {
+                return one_sample(m, t, h, hdot, alpha, alphadot, u, w, true);
+            }, "time"_a, "h"_a, "hdot"_a, "alpha"_a, "alphadot"_a, "u"_a = 0.0, "w"_a = 0.0)
+        .def("_trial", [](Model& m, double t, double h, double hdot, double alpha, double alphadot, double u, double w) {
+                return one_sample(m, t, h, hdot, alpha, alphadot, u, w, false);
+            }, "time"_a, "h"_a, "hdot"_a, "alpha"_a, "alphadot"_a, "u"_a = 0.0, "w"_a = 0.0)
+        .def("_run", &run, "time"_a, "h"_a, "hdot"_a, "alpha"_a, "alphadot"_a, "u"_a = py::none(), "w"_a = py::none(),
+             "values"_a = py::none(), "status"_a = py::none())
+        .def("state", [](Model& m) {
+                std::lock_guard<std::mutex> lock(m.busy);
+                return State{m.state, m.fingerprint};
+            }, "A copy of the state (a SectionState): for trials, checkpoints and rollbacks with restore().")
+        .def("restore", [](Model& m, const State& s) {
+                if (s.fingerprint != m.fingerprint) {
+                    throw py::value_error("state: taken from a SectionModel with other parameters (deck, U, B, static angle or scheme)");
+                }
+                std::lock_guard<std::mutex> lock(m.busy);
+                m.state = s.state;
+            }, py::arg("state"), "Puts a state taken with state() back: the next step continues from it.")
+        .def("reset", [](Model& m) {
+                std::lock_guard<std::mutex> lock(m.busy);
+                m.state = m.model.initial_state();
+            }, "Back to the initial state: no sample committed.")
+        .def_property_readonly("steps", [](Model& m) { return m.state.steps; }, "Samples committed so far.")
+        .def_property_readonly("time", [](Model& m) { return m.state.time; }, "Time of the last committed sample [s] (0 before any).")
+        .def_property_readonly("deck", [](Model& m) { return m.deck; }, "The deck (windloads.Deck).")
+        .def_property_readonly("dynamic_pressure", [](Model& m) { return m.model.dynamic_pressure(); }, "q = rho U^2 / 2 [Pa].")
+        .def("dimensionless_time", [](Model& m, double seconds) { return m.model.dimensionless_time(seconds); }, py::arg("seconds"),
+             "s = 2 U t / B: semichords travelled in `seconds`.")
+        .def_property_readonly("parameters", [](Model& m) {
+                const auto& p = m.model.parameters();
+                const char* admittance = p.gust_admittance == aero::GustAdmittance::wagner_type ? "wagner_type" : "kussner_type";
+                return py::dict("deck"_a = m.deck, "mean_wind_speed"_a = p.mean_wind_speed, "air_density"_a = p.air_density,
+                                "static_angle"_a = p.static_angle, "influence_length"_a = p.influence_length,
+                                "gust_admittance"_a = admittance, "along_wind_gust_terms"_a = p.along_wind_gust_terms,
+                                "vertical_gust_drag_terms"_a = p.vertical_gust_drag_terms,
+                                "memory"_a = p.scheme == aero::MemoryScheme::exact ? "exact" : "thesis",
+                                "interpolation"_a = p.interpolation == aero::InputInterpolation::quadratic ? "quadratic" : "linear",
+                                "initial_history"_a = p.initial_history == aero::InitialHistory::rest ? "rest" : "steady",
+                                "thesis_step"_a = p.thesis.step, "thesis_memory_length"_a = p.thesis.memory_length,
+                                "thesis_kernel"_a = p.thesis.kernel == aero::KernelEvaluation::tabulated ? "tabulated" : "on_the_fly");
+            }, "Every parameter of the model (a dict; thesis_step is ds, the thesis scheme's fixed step).");
+}
+
+}  // namespace windloads::python

@@ -1,0 +1,216 @@
+"""windloads: time-domain wind loads on bridge deck sections, from Python with NumPy.
+
+A thin layer over the C++ libraries: the same numbers, bit for bit, and the same messages.
+
+    import windloads
+    deck = windloads.Deck.load("akashi")
+    model = windloads.SectionModel(deck, mean_wind_speed=40.0)
+    loads = model.run(time, h, hdot, alpha, alphadot, u=u, w=w)   # NumPy arrays in and out
+    loads.lift, loads.self_excited.moment, loads.status
+
+Sign convention (Scanlan's), everywhere, in and out:
+
+            w (gust, up) ^            ^ alpha: rotation, nose-up (windward edge up) positive
+                         |           /
+   U + u  ---->     =====[=====]=====        M: moment, nose-up positive
+   (wind, x downwind)    |
+                         v h, hdot: vertical displacement, positive DOWN
+                         v L: lift, positive DOWN          D: drag, positive downwind (+x)
+
+Units SI: h [m], hdot [m/s], alpha [rad] (total: static angle included), alphadot [rad/s],
+u, w [m/s]; loads per unit span: drag, lift [N/m], moment [N m/m]; nodal loads [N], [N m].
+
+Contents: Deck, IndicialFunction, SectionModel (step, trial, run, state, restore), Loads,
+Span, fit_indicial_functions, fit_indicial_function, turbulence, flutter, aeroelastic_modes,
+Client (a structural solver's side of a span over DDS), status (the status bits), and the
+exceptions ConfigError (a ValueError) and ClientTimeout (a TimeoutError).  The guide is
+docs/guide/python.md.
+"""
+
+import numpy as np
+
+from . import _core
+from . import _results
+from ._errors import ClientTimeout, ConfigError
+from ._results import FlutterPoint, FunctionFit, LoadVector, Loads, Turbulence
+
+__version__ = _core.__version__
+
+Deck = _core.Deck
+IndicialFunction = _core.IndicialFunction
+SectionState = _core.SectionState
+Span = _core.Span
+SpanSection = _core.SpanSection
+Client = _core.Client
+
+status = _results._Status(_core._status_bits)
+_results.INVALID_MASK = status.INVALID_MASK
+
+_SIGNS = """
+    Sign convention (Scanlan's): h, hdot positive DOWN; alpha nose-up (windward edge up), total
+    (the static angle included); w gust positive UP, u downwind.  Loads: drag downwind, lift
+    positive DOWN, moment nose-up.  Units: time [s], h [m], hdot [m/s], alpha [rad],
+    alphadot [rad/s], u, w [m/s]; loads per unit span [N/m] (drag, lift) and [N m/m] (moment);
+    nodal loads (times the influence length) [N], [N m].
+"""
+
+
+class SectionModel(_core.SectionModel):
+    """Wind loads on one deck section in the time domain: quasi-static + self-excited (indicial
+    functions, exact infinite memory) + buffeting, the C++ aero::SectionModel bit for bit.
+
+    SectionModel(deck, mean_wind_speed, air_density=1.225, static_angle=0.0,
+                 influence_length=1.0, gust_admittance="wagner_type",
+                 along_wind_gust_terms=True, vertical_gust_drag_terms=True, memory="exact",
+                 interpolation="quadratic", initial_history="rest", time_step=None,
+                 thesis_step=None, thesis_memory_length=20.0, thesis_kernel="tabulated")
+
+    - deck: a windloads.Deck, or a deck name or path (Deck.load);
+    - mean_wind_speed U [m/s] > 0; air_density rho [kg/m^3]; static_angle alpha_s [rad], the
+      mean deck rotation (the self-excited part acts on alpha - alpha_s); influence_length [m],
+      the spanwise length the section stands for (nodal loads);
+    - gust_admittance: "wagner_type" (w/U through Phi_Lh, Phi_Mh, thesis eq. 5.13) or
+      "kussner_type" (the deck's psi_Lw, psi_Mw);
+    - along_wind_gust_terms: the 2 C u/U terms; vertical_gust_drag_terms: (C_D' + C_L) w/U in
+      drag and -C_D w/U in lift;
+    - memory: "exact" (recursive, infinite memory, any step) or "thesis" (the thesis' truncated
+      sum eq. 6.3 at one fixed step, a reference only: give time_step [s], for ds = 2 U dt / B as
+      a span config computes it, or thesis_step = ds directly; thesis_memory_length s_L;
+      thesis_kernel "tabulated" or "on_the_fly");
+    - interpolation of the input between samples (exact memory): "quadratic" or "linear";
+    - initial_history: "rest" (the first sample is a step input) or "steady" (held since ever).
+
+    SectionModel.from_span(span, section_id) makes the model a section node of that span runs.
+
+    The model holds its state.  step() commits one sample and returns its Loads; trial() gives
+    the same without advancing; run() steps through a whole history in C++ (the GIL released)
+    and returns Loads of arrays, bit for bit what a C++ loop of SectionModel::step gives;
+    state() / restore() copy the state out and back (trials, checkpoints, rollbacks); reset().
+
+    Invalid samples: a non-finite input raises ValueError naming it (nothing is stepped); a time
+    that does not increase, an implausible input or, for the thesis scheme, a step other than
+    its ds give NaN loads with their status bit set (windloads.status) and leave the state
+    untouched, as in C++.
+""" + _SIGNS
+
+    @classmethod
+    def from_span(cls, span, section):
+        """The model of section `section` (an id) of a span (a Span, a name or a path), with the
+        parameters a section node of that span uses (config::section_parameters)."""
+        return cls(_span=span, _section=int(section))
+
+    def step(self, time, h, hdot, alpha, alphadot, u=0.0, w=0.0):
+        """Commits one sample and returns its Loads (floats).
+
+        time [s] (increasing), h [m, down], hdot [m/s, down], alpha [rad, nose-up, total],
+        alphadot [rad/s], u [m/s, downwind], w [m/s, up].  A non-finite input raises ValueError
+        naming it and changes nothing."""
+        return Loads(*self._step(time, h, hdot, alpha, alphadot, u, w))
+
+    def trial(self, time, h, hdot, alpha, alphadot, u=0.0, w=0.0):
+        """The Loads the sample would give, without changing the state (an implicit coupling's
+        trial; step() with the same inputs then gives the same numbers)."""
+        return Loads(*self._trial(time, h, hdot, alpha, alphadot, u, w))
+
+    def run(self, time, h, hdot, alpha, alphadot, u=None, w=None, out=None):
+        """Commits every sample of a history; returns Loads of arrays (one value per sample).
+
+        time, h, hdot, alpha, alphadot, and u, w (None: zero) are 1-D arrays of equal length
+        (array-likes are converted to float64).  The loop runs in C++ with the GIL released;
+        the result equals a loop of step(), bit for bit.  out: the Loads of an earlier run of the
+        same length, whose arrays are overwritten instead of allocating new ones.
+
+        ValueError, naming the argument, for a wrong shape or length or a non-finite value (then
+        nothing is stepped and the state is unchanged)."""
+        if out is None:
+            return Loads(*self._run(time, h, hdot, alpha, alphadot, u, w))
+        if not isinstance(out, Loads) or np.ndim(out.status) != 1:
+            raise ValueError("out: expected the Loads of an earlier run()")
+        self._run(time, h, hdot, alpha, alphadot, u, w, out._values, out.status)
+        return out
+
+
+def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope=None, terms=0, *, k=None):
+    """Fits a deck's four self-excited indicial functions to flutter derivatives: the
+    windloads-fit engine (fit::fit_deck, Levenberg-Marquardt from several starting points).
+
+    fit_indicial_functions(K, H, A, lift_slope, moment_slope, terms=0)
+    fit_indicial_functions(k=k, H=H, A=A, lift_slope=..., moment_slope=..., terms=0)
+
+    - K: Scanlan's reduced frequencies K = omega B / U (as deck.flutter_derivatives(K) takes
+      them), OR k= (keyword only): the half-chord k = omega B / (2U) = K / 2.  Give exactly one.
+    - H, A: arrays (n, 4) of H1*..H4* and A1*..A4* at those frequencies (Scanlan's form, lift
+      and h positive DOWN; the MODEL.md signs, H4* as in thesis eq. 5.21).
+    - lift_slope C_L', moment_slope C_M' [1/rad] (non-zero; Akashi -1.192, 0.307).
+    - terms: 1..4 exponential terms per function, or 0 to choose per function by Schwarz's
+      criterion (windloads-fit --terms auto).
+
+    Returns a dict {lift_alpha, lift_heave, moment_alpha, moment_heave} of FunctionFit (a, b,
+    terms, rms, max_abs, rss, bic, function).  ValueError for bad arrays (naming them) or
+    inputs the fit rejects.
+    """
+    if (K is None) == (k is None):
+        raise ValueError("give the reduced frequencies once: K (Scanlan's, omega B / U) or k= (half-chord, omega B / 2U)")
+    if H is None or A is None or lift_slope is None or moment_slope is None:
+        raise ValueError("H, A, lift_slope and moment_slope are needed")
+    if k is None:
+        K = _core._vector(K, "K")
+        k = K / 2.0  # exact: the C++ engine takes the half-chord k
+    fits = _core._fit_deck(k, H, A, float(lift_slope), float(moment_slope), int(terms))
+    return {name: FunctionFit(f) for name, f in fits.items()}
+
+
+def fit_indicial_function(k, T, terms=0):
+    """Fits one indicial function Phi(s) = 1 - sum a_j exp(-b_j s) to a complex frequency
+    response T at the HALF-CHORD reduced frequencies k = omega B / (2U) (T(k) = 1 - sum a_j i k /
+    (b_j + i k), as IndicialFunction.frequency_response and Deck.transfer_functions give it).
+
+    terms: 1..4, or 0 to choose 1..4 by Schwarz's criterion.  Returns a FunctionFit.
+    """
+    return FunctionFit(_core._fit_function(k, T, int(terms)))
+
+
+def turbulence(span, wind=None, duration=None, start_time=0.0):
+    """The gust field at a span's sections as arrays: the numbers the gust node streams.
+
+    span: a Span, a span name or a path; wind: a wind config name or path (None: the span's
+    gust.wind); duration [s] (None: the wind config's duration); start_time [s] (the first
+    sample is at round(start_time / dt) dt, as windloads-gust --start-time).
+
+    Returns a Turbulence: time (n,), u, w (n, sections) [m/s] (u downwind, w positive UP),
+    section_ids, y, mean_wind_speed, time_step, and at(t), the gust a section node pairs with a
+    motion at time t.  Errors: ConfigError for a bad config, ValueError for no wind or duration.
+    """
+    return Turbulence(_core._turbulence(span, wind, None if duration is None else float(duration), float(start_time)))
+
+
+def flutter(structure, deck=None, span=None, air_density=None, speed_min=5.0, speed_max=300.0, grid=200):
+    """The frequency-domain flutter speed (structure::flutter_speed), as windloads-flutter
+    computes it.
+
+    - flutter(structure, deck=D): a section oscillator (a structure config of the section kind,
+      name or path) with the deck's equivalent flutter derivatives; air_density default 1.225.
+    - flutter(structure, span=S): a span's modes (or its sections on their own springs), every
+      section's deck projected on them, all sections' speeds scaled together (U is the first
+      section's); air_density default the span's.
+
+    The speed is the lowest U in [speed_min, speed_max] at which a mode's damping crosses zero
+    (bracketed on `grid` speeds, then bisection).  Returns a FlutterPoint: speed [m/s],
+    frequency [Hz], mode (0-based index of the structural mode), mode_name, reduced_frequency
+    K = omega B / U, found.
+    """
+    return FlutterPoint(_core._flutter(structure, deck, span, air_density, float(speed_min), float(speed_max), int(grid)))
+
+
+def aeroelastic_modes(structure, speeds, deck=None, span=None, air_density=None):
+    """Frequency [Hz] and damping ratio of every aeroelastic mode at each wind speed [m/s]
+    (structure::aeroelastic_modes), set up as in flutter().  Returns a dict: frequency,
+    damping, converged (arrays (len(speeds), modes)), mode_names."""
+    return _core._aeroelastic_modes(structure, deck, span, air_density, speeds)
+
+
+__all__ = [
+    "Deck", "IndicialFunction", "SectionModel", "SectionState", "Loads", "LoadVector", "Span", "SpanSection",
+    "fit_indicial_functions", "fit_indicial_function", "FunctionFit", "turbulence", "Turbulence", "flutter",
+    "aeroelastic_modes", "FlutterPoint", "Client", "status", "ConfigError", "ClientTimeout",
+]

@@ -38,3 +38,24 @@ add_dependencies(windloads-integration-tests windloads-section windloads-motion 
                  windloads-validate windloads-bench windloads-fit windloads-gust
                  windloads-solver windloads-flutter windloads-client-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)
+
+# ---------------------------------------------------------------------------------------------
+# Python (pytest with Debian's python3-pytest): one ctest test per file, the package from the
+# build tree; references computed by a small C++ helper or by the shipped executables, never by
+# the binding under test.
+add_executable(windloads-python-reference python/reference_main.cpp)
+target_link_libraries(windloads-python-reference PRIVATE windloads_cli)
+set_target_properties(windloads-python-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+set(windloads_python_tests test_section_model test_deck test_errors test_turbulence_and_flutter test_docstrings
+    test_client test_python_solver test_install)
+set(windloads_python_process_tests test_client test_python_solver test_install)  # start processes
+foreach(test ${windloads_python_tests})
+  add_test(NAME python.${test}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${test}.py)
+  set_tests_properties(python.${test} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;WINDLOADS_BIN_DIR=$<TARGET_FILE_DIR:windloads-section>;WINDLOADS_SOURCE_DIR=${PROJECT_SOURCE_DIR};WINDLOADS_BUILD_DIR=${PROJECT_BINARY_DIR};WINDLOADS_TEST_REFERENCE=$<TARGET_FILE:windloads-python-reference>"
+    LABELS python TIMEOUT 600)
+  if(test IN_LIST windloads_python_process_tests)
+    set_property(TEST python.${test} APPEND PROPERTY LABELS integration)
+  endif()
+endforeach()

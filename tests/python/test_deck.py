@@ -1,0 +1,119 @@
+"""Decks from Python: transfer functions and flutter derivatives equal the C++ references, and the
+fit equals windloads-fit.
+
+References: the C++ helper (IndicialFunction::frequency_response, equivalent_flutter_derivatives,
+%.17g: bit for bit), the offline validation's "C T(k)" column (windloads-validate --csv, printed
+with 10 significant digits), and windloads-fit's deck fragment (10 significant digits).
+"""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import windloads
+from conftest import BIN, CONFIG, REFERENCE, read_csv, run_tool
+
+K_VALUES = [0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.0, 1.5, 2.0]
+FUNCTIONS = ("lift_alpha", "lift_heave", "moment_alpha", "moment_heave")
+
+
+@pytest.mark.parametrize("deck_name", ["akashi", "tsurumi"])
+def test_transfer_functions_and_flutter_derivatives_equal_the_cpp_ones_bit_for_bit(tmp_path, deck_name):
+    out = tmp_path / "responses.csv"
+    subprocess.run([str(REFERENCE), "responses", "--deck", deck_name, "--k", ",".join(map(repr, K_VALUES)), "--out", str(out)],
+                   check=True)
+    ref = np.array([[float(c) for c in line.split(",")] for line in out.read_text().splitlines()])
+    deck = windloads.Deck.load(deck_name)
+    k = np.array(K_VALUES)
+    t = deck.transfer_functions(k)
+    assert set(t) == set(FUNCTIONS)
+    for i, name in enumerate(FUNCTIONS):
+        assert t[name].dtype == np.complex128 and t[name].shape == k.shape
+        np.testing.assert_array_equal(t[name].real, ref[:, 1 + 2 * i])
+        np.testing.assert_array_equal(t[name].imag, ref[:, 2 + 2 * i])
+        # The deck's function gives the same through IndicialFunction.
+        np.testing.assert_array_equal(deck.functions[name].frequency_response(k), t[name])
+    H, A = deck.flutter_derivatives(2.0 * k)  # Scanlan's K = 2k
+    assert H.shape == (len(k), 4) and A.shape == (len(k), 4)
+    np.testing.assert_array_equal(H, ref[:, 9:13])
+    np.testing.assert_array_equal(A, ref[:, 13:17])
+    # Scalars in, scalars out.
+    assert deck.transfer_functions(0.2)["lift_alpha"] == t["lift_alpha"][2]
+    assert deck.flutter_derivatives(0.4)[0].shape == (4,)
+
+
+def test_transfer_functions_equal_the_offline_validation_reference(tmp_path):
+    csv = tmp_path / "validation.csv"
+    run_tool([BIN / "windloads-validate", "--deck", "akashi", "--deck", "tsurumi", "--scheme", "exact", "--csv", csv])
+    lines = csv.read_text().splitlines()
+    header = lines[0].split(",")
+    rows = [dict(zip(header, line.split(","))) for line in lines[1:]]
+    assert len(rows) == 24  # 2 decks x 2 inputs x 2 outputs x 3 k
+    decks = {name: windloads.Deck.load(name) for name in ("akashi", "tsurumi")}
+    for r in rows:
+        deck = decks[r["deck"]]
+        k = float(r["k"])
+        function = f"{r['output']}_{r['input']}"  # lift_alpha, moment_heave, ...
+        slope = deck.lift_slope if r["output"] == "lift" else deck.moment_slope
+        scale = 1.0 if r["input"] == "alpha" else 2.0 / deck.width  # hdot/U = (2/B) z'(s)
+        c_t = scale * slope * deck.transfer_functions(k)[function]
+        assert abs(c_t) == pytest.approx(float(r["amplitude_ref"]), rel=1e-9), r
+        assert np.angle(c_t) == pytest.approx(float(r["phase_ref"]), rel=1e-9, abs=1e-12), r
+        # and the exact scheme's forced oscillation meets it (the validation's own check)
+        assert float(r["amplitude"]) == pytest.approx(abs(c_t), rel=1e-5)
+
+
+def test_fit_equals_windloads_fit_on_noisy_derivatives(tmp_path):
+    deck = windloads.Deck.load("akashi")
+    K = np.geomspace(0.2, 4.0, 14)
+    H, A = deck.flutter_derivatives(K)
+    rng = np.random.default_rng(12)
+    H = H * (1 + 0.03 * rng.standard_normal(H.shape))
+    A = A * (1 + 0.03 * rng.standard_normal(A.shape))
+    csv = tmp_path / "measured.csv"
+    with open(csv, "w") as f:
+        f.write("# sign convention: Scanlan\nK,H1,H2,H3,H4,A1,A2,A3,A4\n")
+        for i in range(len(K)):
+            f.write(",".join(repr(float(v)) for v in [K[i], *H[i], *A[i]]) + "\n")
+    fragment = tmp_path / "fit.yaml"
+    run_tool([BIN / "windloads-fit", "--derivatives", csv, "--width", deck.width, "--lift-slope", deck.lift_slope,
+              "--moment-slope", deck.moment_slope, "--out", fragment])
+    fitted_deck = windloads.Deck.from_yaml(fragment.read_text() + "static_coefficients: {polynomial: {drag: [0], lift: [0], moment: [0]},"
+                                           " valid_range_deg: [-6, 6]}\n", "fit.yaml")
+    fits = windloads.fit_indicial_functions(K, H, A, deck.lift_slope, deck.moment_slope)
+    same = windloads.fit_indicial_functions(k=K / 2, H=H, A=A, lift_slope=deck.lift_slope, moment_slope=deck.moment_slope)
+    for name in FUNCTIONS:
+        cli = fitted_deck.functions[name]
+        assert fits[name].terms == cli.terms
+        np.testing.assert_allclose(fits[name].a, cli.a, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(fits[name].b, cli.b, rtol=1e-9, atol=1e-12)
+        np.testing.assert_array_equal(same[name].a, fits[name].a)
+        assert fits[name].rms > 0.0 and fits[name].max_abs >= fits[name].rms
+    with pytest.raises(ValueError, match="K .*or k="):
+        windloads.fit_indicial_functions(K, H, A, deck.lift_slope, deck.moment_slope, k=K / 2)
+
+
+def test_fit_of_one_function_recovers_it():
+    phi = windloads.Deck.load("tsurumi").functions["lift_alpha"]
+    k = np.geomspace(0.05, 2.0, 16)
+    fit = windloads.fit_indicial_function(k, phi.frequency_response(k), terms=phi.terms)
+    order = np.argsort(fit.b)
+    np.testing.assert_allclose(fit.b[order], np.sort(phi.b), rtol=1e-6)
+    np.testing.assert_allclose(fit.a[order], phi.a[np.argsort(phi.b)], rtol=1e-6)
+    assert fit.max_abs < 1e-9
+
+
+def test_indicial_function_and_static_coefficients():
+    f = windloads.IndicialFunction([0.165, 0.335], [0.0455, 0.3])  # Jones' Wagner function
+    assert f.initial_value() == pytest.approx(0.5)
+    s = np.array([0.0, 1.0, 10.0])
+    np.testing.assert_allclose(f.value(s), 1 - 0.165 * np.exp(-0.0455 * s) - 0.335 * np.exp(-0.3 * s), rtol=1e-15)
+    np.testing.assert_allclose(f.derivative(s), 0.165 * 0.0455 * np.exp(-0.0455 * s) + 0.335 * 0.3 * np.exp(-0.3 * s), rtol=1e-15)
+    deck = windloads.Deck.load(CONFIG / "decks" / "akashi.yaml")  # a path works as a name does
+    c = deck.static_coefficients(np.array([0.0, 0.01]))
+    slopes = deck.static_slopes(0.0)
+    assert slopes["lift"] == pytest.approx(deck.lift_slope) and slopes["moment"] == pytest.approx(deck.moment_slope)
+    assert c["lift"][1] - c["lift"][0] == pytest.approx(0.01 * deck.lift_slope, rel=1e-3)
+    assert deck.valid_range == pytest.approx((-np.radians(6), np.radians(6)))
+    assert "lift_gust" in windloads.Deck.load("flat_plate").functions and "lift_gust" not in deck.functions

@@ -1,0 +1,201 @@
+"""The Python section model equals the C++ one bit for bit.
+
+The reference is the C++ helper (tests/python/reference_main.cpp): aero::SectionModel::step in a
+C++ loop over the same inputs, written with %.17g; the binding is not involved in it.  The
+history is a forced motion with gusts, variable steps, a repeated time stamp, an implausible
+sample and angles beyond the static coefficients' range, so that every status path is there.
+"""
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import windloads
+from conftest import REFERENCE
+
+# Columns of the helper's output: total, quasi-static, self-excited, buffeting, nodal (drag,
+# lift, moment each), effective angle, status.
+PARTS = ("total", "quasi_static", "self_excited", "buffeting", "nodal")
+
+
+def forced_history(n=3000, static_angle=0.0, seed=5, fixed_step=False):
+    """fixed_step: one step throughout and no rejected sample before the last (the thesis'
+    scheme takes only its ds, counted from the last committed sample)."""
+    rng = np.random.default_rng(seed)
+    dt = np.full(n, 0.01)
+    if not fixed_step:
+        dt[1000:1500] = 0.005  # a change of step: the exact scheme's weights are made again
+        dt[2000:2010] = 0.013
+    time = np.concatenate([[0.0], np.cumsum(dt[1:])])
+    if not fixed_step:
+        time[2500] = time[2499]  # a time that does not increase: NaN loads, status 4, state kept
+    ramp = np.minimum(time / 3.0, 1.0)
+    omega = 2 * np.pi * 0.3
+    alpha = static_angle + 0.02 * ramp * np.sin(omega * time)
+    alpha[1700:1720] += 0.3  # beyond +-6 degrees: status 1, still a valid load
+    alphadot = 0.02 * omega * ramp * np.cos(omega * time)
+    h = 0.4 * ramp * np.sin(0.7 * omega * time + 0.3)
+    hdot = 0.4 * 0.7 * omega * ramp * np.cos(0.7 * omega * time + 0.3)
+    # Gusts: smoothed noise, u downwind, w up.
+    kernel = np.exp(-np.linspace(-3, 3, 61) ** 2)
+    u = np.convolve(rng.normal(0, 3.0, n + 60), kernel / kernel.sum() * 4, mode="valid")[:n]
+    w = np.convolve(rng.normal(0, 1.5, n + 60), kernel / kernel.sum() * 4, mode="valid")[:n]
+    alpha[n - 1 if fixed_step else 2800] = 9.0  # implausible (more than a turn from the static angle): status 16
+    return dict(time=time, h=h, hdot=hdot, alpha=alpha, alphadot=alphadot, u=u, w=w)
+
+
+def write_inputs(path, x):
+    with open(path, "w") as f:
+        f.write("time,h,hdot,alpha,alphadot,u,w\n")
+        for row in zip(*(x[k] for k in ("time", "h", "hdot", "alpha", "alphadot", "u", "w"))):
+            f.write(",".join(repr(float(v)) for v in row) + "\n")  # repr: the shortest exact text
+
+
+def reference(tmp_path, x, args):
+    write_inputs(tmp_path / "in.csv", x)
+    out = tmp_path / "out.csv"
+    subprocess.run([str(REFERENCE), "section", *map(str, args), "--in", str(tmp_path / "in.csv"), "--out", str(out)],
+                   check=True, capture_output=True, text=True)
+    rows = [line.split(",") for line in out.read_text().splitlines()]
+    values = np.array([[float(c) for c in r[:16]] for r in rows])
+    status = np.array([int(r[16]) for r in rows], dtype=np.uint32)
+    return values, status
+
+
+def bits(a):
+    """The IEEE bits of an array (NaNs of any payload as one): equal bits, equal numbers."""
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    return np.where(np.isnan(a), np.uint64(0x7FF8000000000000), a.view(np.uint64))
+
+
+def packed(loads):
+    cols = []
+    for part in PARTS:
+        v = getattr(loads, part)
+        cols += [v.drag, v.lift, v.moment]
+    return np.column_stack(cols + [loads.effective_angle])
+
+
+CASES = {
+    "akashi_default": (dict(deck="akashi", mean_wind_speed=40.0), ["--deck", "akashi", "--mean-wind-speed", 40.0], 0.0),
+    "tsurumi_options": (dict(deck="tsurumi", mean_wind_speed=35.0, air_density=1.2, static_angle=0.026, influence_length=60.0,
+                             interpolation="linear", initial_history="steady", along_wind_gust_terms=False),
+                        ["--deck", "tsurumi", "--mean-wind-speed", 35.0, "--air-density", 1.2, "--static-angle", 0.026,
+                         "--influence-length", 60.0, "--interpolation", "linear", "--initial-history", "steady",
+                         "--no-along-wind-gust-terms"], 0.026),
+    "flat_plate_kussner": (dict(deck="flat_plate", mean_wind_speed=12.0, gust_admittance="kussner_type",
+                                vertical_gust_drag_terms=False),
+                           ["--deck", "flat_plate", "--mean-wind-speed", 12.0, "--gust-admittance", "kussner_type",
+                            "--no-vertical-gust-drag-terms"], 0.0),
+    "akashi_thesis_scheme": (dict(deck="akashi", mean_wind_speed=40.0, memory="thesis", time_step=0.01),
+                             ["--deck", "akashi", "--mean-wind-speed", 40.0, "--memory", "thesis", "--time-step", 0.01], 0.0),
+}
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_run_equals_the_cpp_model_bit_for_bit(tmp_path, case):
+    kwargs, args, static_angle = CASES[case]
+    thesis = case == "akashi_thesis_scheme"
+    x = forced_history(static_angle=static_angle, fixed_step=thesis)
+    ref_values, ref_status = reference(tmp_path, x, args)
+    model = windloads.SectionModel(**kwargs)
+    loads = model.run(**x)
+    assert loads.status.dtype == np.uint32
+    np.testing.assert_array_equal(loads.status, ref_status)
+    assert np.array_equal(bits(packed(loads)), bits(ref_values)), "the Python run differs from the C++ loop"
+    # The history really exercises the paths it is meant to.
+    implausible = len(loads) - 1 if thesis else 2800
+    assert ref_status[implausible] & windloads.status.IMPLAUSIBLE_INPUT
+    assert np.all(ref_status[1705:1715] & windloads.status.ANGLE_OUTSIDE_VALIDITY)
+    assert np.ptp(loads.buffeting.lift[:2400]) > 0.0
+    if not thesis:
+        assert ref_status[2500] & windloads.status.TIME_NOT_INCREASING
+        assert np.isnan(loads.lift[2500]) and not loads.valid[2500]
+    assert np.count_nonzero(loads.valid) == len(loads) - (1 if thesis else 2)
+    assert model.steps == np.count_nonzero(loads.valid)
+
+
+@pytest.mark.parametrize("case", ["akashi_default", "tsurumi_options"])
+def test_step_loop_and_trials_equal_run(case):
+    kwargs, _, static_angle = CASES[case]
+    x = forced_history(static_angle=static_angle)
+    whole = windloads.SectionModel(**kwargs).run(**x)
+    model = windloads.SectionModel(**kwargs)
+    rows, status = [], []
+    keys = ("time", "h", "hdot", "alpha", "alphadot", "u", "w")
+    for i in range(len(x["time"])):
+        sample = [float(x[k][i]) for k in keys]
+        trial = model.trial(*sample)
+        before = model.steps
+        assert model.steps == before  # a trial does not advance
+        committed = model.step(*sample)
+        assert bits(packed(trial)).tolist() == bits(packed(committed)).tolist()
+        rows.append(packed(committed)[0])
+        status.append(committed.status)
+    assert np.array_equal(bits(np.array(rows)), bits(packed(whole)))
+    assert status == whole.status.tolist()
+
+
+def test_state_and_restore_replay_a_rolled_back_stretch():
+    x = forced_history()
+    model = windloads.SectionModel("akashi", 40.0)
+    first = {k: v[:400] for k, v in x.items()}
+    rest = {k: v[400:] for k, v in x.items()}
+    model.run(**first)
+    saved = model.state()
+    assert saved.steps == 400 and saved.time == x["time"][399]
+    once = model.run(**rest)
+    model.restore(saved)
+    assert model.steps == 400
+    again = model.run(**rest)
+    assert np.array_equal(bits(packed(once)), bits(packed(again)))
+    # A run in one go gives the same as the two pieces.
+    whole = windloads.SectionModel("akashi", 40.0).run(**x)
+    assert np.array_equal(bits(packed(whole))[400:], bits(packed(once)))
+    model.reset()
+    assert model.steps == 0
+    assert np.array_equal(bits(packed(model.run(**x))), bits(packed(whole)))
+
+
+def test_run_into_the_arrays_of_an_earlier_run():
+    x = forced_history()
+    model = windloads.SectionModel("akashi", 40.0)
+    a = model.run(**x)
+    kept = bits(packed(a)).copy()
+    model.reset()
+    b = model.run(**x, out=a)
+    assert b is a and np.array_equal(bits(packed(b)), kept)
+
+
+def test_from_span_is_the_model_of_the_span_section():
+    span = windloads.Span.load("akashi_8")
+    s = span.sections[2]
+    model = windloads.SectionModel.from_span(span, s.id)
+    p = model.parameters
+    assert p["mean_wind_speed"] == s.mean_wind_speed and p["influence_length"] == s.influence_length
+    assert p["thesis_step"] == 2.0 * s.mean_wind_speed * span.time_step / s.deck.width
+    explicit = windloads.SectionModel(s.deck, s.mean_wind_speed, air_density=span.air_density,
+                                      influence_length=s.influence_length, time_step=span.time_step)
+    x = forced_history()
+    assert np.array_equal(bits(packed(model.run(**x))), bits(packed(explicit.run(**x))))
+
+
+def test_loads_parts_add_up_and_have_the_documented_signs():
+    model = windloads.SectionModel("akashi", 40.0, influence_length=10.0)
+    deck = model.deck
+    # Held rotation: the total lift tends to q B [C_L(0) + C_L' alpha] (MODEL.md), and with
+    # C_L' < 0 a nose-up rotation gives an upward (negative) lift.
+    n = 20000
+    t = np.arange(n) * 0.05
+    a = np.full(n, 0.01)
+    loads = model.run(t, np.zeros(n), np.zeros(n), a, np.zeros(n))
+    q = model.dynamic_pressure
+    c = deck.static_coefficients(0.0)
+    expected = q * deck.width * (c["lift"] + deck.lift_slope * 0.01)
+    assert abs(loads.lift[-1] - expected) < 1e-3 * abs(expected)
+    assert loads.self_excited.lift[-1] < 0.0
+    np.testing.assert_array_equal(loads.total.lift, loads.quasi_static.lift + loads.self_excited.lift + loads.buffeting.lift)
+    np.testing.assert_array_equal(loads.nodal.moment, 10.0 * loads.moment)
+    assert loads["self_excited_lift"] is loads.self_excited.lift and set(loads.to_dict()) == set(loads.keys())
+    assert loads.total.as_array().shape == (n, 3)

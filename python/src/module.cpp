@@ -48,7 +48,17 @@ void require_finite(const DoubleArray& a, const char* name, const char* must) {
         if (!std::isfinite(p[i])) {
             std::ostringstream s;
             s << name;
-            if (a.ndim() > 0) s << '[' << i << ']';
+            if (a.ndim() > 0) {  // the index as NumPy writes it: [i] or [i, j]
+                py::ssize_t rest = i;
+                std::vector<py::ssize_t> index(static_cast<std::size_t>(a.ndim()));
+                for (py::ssize_t d = a.ndim() - 1; d >= 0; --d) {
+                    index[static_cast<std::size_t>(d)] = rest % a.shape(d);
+                    rest /= a.shape(d);
+                }
+                s << '[';
+                for (std::size_t d = 0; d < index.size(); ++d) s << (d ? ", " : "") << index[d];
+                s << ']';
+            }
             s << " is " << p[i] << ": " << must;
             throw py::value_error(s.str());
         }

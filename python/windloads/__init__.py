@@ -56,7 +56,7 @@ _SIGNS = """
 
 
 class SectionModel(_core.SectionModel):
-    """Wind loads on one deck section in the time domain: quasi-static + self-excited (indicial
+    __doc__ = """Wind loads on one deck section in the time domain: quasi-static + self-excited (indicial
     functions, exact infinite memory) + buffeting, the C++ aero::SectionModel bit for bit.
 
     SectionModel(deck, mean_wind_speed, air_density=1.225, static_angle=0.0,

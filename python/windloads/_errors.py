@@ -24,3 +24,8 @@ class ClientTimeout(TimeoutError):
 
     def __str__(self):
         return self.args[0] if self.args else ""
+
+
+# Shown as windloads.ConfigError in tracebacks, where users catch them.
+ConfigError.__module__ = "windloads"
+ClientTimeout.__module__ = "windloads"

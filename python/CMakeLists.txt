@@ -47,3 +47,5 @@ endforeach()
 install(TARGETS windloads_python LIBRARY DESTINATION ${windloads_python_install_dir})
 list(TRANSFORM windloads_python_files PREPEND windloads/)
 install(FILES ${windloads_python_files} DESTINATION ${windloads_python_install_dir})
+# The example of a Python structural solver coupled with section nodes (docs/guide/coupling.md).
+install(PROGRAMS examples/coupled_modal_beam.py DESTINATION ${windloads_datadir}/examples/python)

@@ -1,12 +1,24 @@
 // windloads.SectionModel's C++ half: an aero::SectionModel with the state it owns.  step, trial
 // and run call SectionModel::step / trial exactly as a C++ loop does; the loads go out packed in
-// one float64 array (16 rows, see kRows) and a uint32 status array, which windloads/_results.py
-// turns into the Loads object users see.
+// float64 arrays and a uint32 status array, which windloads/_results.py turns into the Loads
+// object users see.
+//
+// step and trial pack all 16 numbers of SectionLoads (kRows).  run packs the 9 that vary
+// (kRunRows): writing 10^6 x 16 doubles into new memory cost more than the model's step itself
+// (python/bench_section_model.py); the other 7 are constants or a product the model defines
+// exactly: quasi-static (the same every valid sample, returned once), self-excited drag (0),
+// nodal = influence_length * total (section_model.cpp); NaN where a sample is invalid.  Python
+// forms them on first use, the same doubles (tests/python/test_section_model.py checks all 16).
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <sys/mman.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <mutex>
 
 #include "aero/state_codec.hpp"
@@ -22,6 +34,20 @@ namespace {
 // Rows of the packed loads: total, quasi-static, self-excited, buffeting, nodal (drag, lift,
 // moment each), effective angle.  windloads/_results.py reads them in this order.
 constexpr py::ssize_t kRows = 16;
+// Rows of run()'s loads: total (3), self-excited lift and moment, buffeting (3), effective angle.
+constexpr py::ssize_t kRunRows = 9;
+
+inline void pack_run(const aero::SectionLoads& l, double* v, py::ssize_t stride) {
+    v[0] = l.total.drag;
+    v[stride] = l.total.lift;
+    v[2 * stride] = l.total.moment;
+    v[3 * stride] = l.self_excited.lift;
+    v[4 * stride] = l.self_excited.moment;
+    v[5 * stride] = l.buffeting.drag;
+    v[6 * stride] = l.buffeting.lift;
+    v[7 * stride] = l.buffeting.moment;
+    v[8 * stride] = l.effective_angle;
+}
 
 inline void pack(const aero::SectionLoads& l, double* v, py::ssize_t stride) {
     const aero::LoadVector* parts[] = {&l.total, &l.quasi_static, &l.self_excited, &l.buffeting, &l.nodal};
@@ -51,14 +77,66 @@ struct State {
     std::uint64_t fingerprint;
 };
 
+// The memory of run()'s output arrays.  New memory costs the kernel a page fault and zeroing per
+// page on first touch, which on this machine cost as much as the model's step itself and varied
+// five-fold (python/bench_section_model.py); so a block whose arrays have all gone (their last
+// reference dropped: the capsule below is their base) comes back here and the next run of the
+// same length writes into it, warm.  At most two blocks are kept, freed with the model.
+struct OutputPool {
+    static constexpr std::size_t kKept = 2;
+    std::mutex mutex;
+    std::vector<std::pair<std::size_t, void*>> blocks;
+
+    ~OutputPool() {
+        for (auto& b : blocks) std::free(b.second);
+    }
+    void* take(std::size_t bytes) {
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            for (auto it = blocks.begin(); it != blocks.end(); ++it) {
+                if (it->first == bytes) {
+                    void* p = it->second;
+                    blocks.erase(it);
+                    return p;
+                }
+            }
+        }
+        // Large blocks on 2 MiB boundaries, advised as huge pages (as NumPy does its own): a
+        // first touch then faults once per 2 MiB instead of once per 4 KiB.
+        const bool large = bytes >= (std::size_t{4} << 20);
+        const std::size_t alignment = large ? (std::size_t{2} << 20) : 64;
+        void* p = nullptr;
+        if (posix_memalign(&p, alignment, std::max<std::size_t>(bytes, 64)) != 0) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+        if (large) madvise(p, bytes / alignment * alignment, MADV_HUGEPAGE);
+#endif
+        return p;
+    }
+    void give(void* p, std::size_t bytes) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (blocks.size() >= kKept) {
+            std::free(blocks.front().second);
+            blocks.erase(blocks.begin());
+        }
+        blocks.emplace_back(bytes, p);
+    }
+};
+
+struct OutputBlock {
+    std::shared_ptr<OutputPool> pool;
+    void* memory;
+    std::size_t bytes;
+};
+
 struct Model {
     Model(aero::SectionParameters p, std::shared_ptr<Deck> d)
         : model(std::move(p)), state(model.initial_state()), fingerprint(aero::state_fingerprint(model.parameters())),
-          deck(std::move(d)) {}
+          deck(std::move(d)), pool(std::make_shared<OutputPool>()) {}
     aero::SectionModel model;
     aero::SectionState state;
     std::uint64_t fingerprint;
     std::shared_ptr<Deck> deck;
+    std::shared_ptr<OutputPool> pool;  // shared with the arrays' capsules, which may outlive the model
     // run() steps with the GIL released: another thread's call waits here instead of racing.
     std::mutex busy;
 };
@@ -111,13 +189,23 @@ py::tuple run(Model& m, const py::handle& time_value, const py::handle& h_value,
     py::array_t<std::uint32_t, py::array::c_style> status;
     if (values_out.is_none() != status_out.is_none()) throw py::value_error("out: give both arrays of a Loads, or neither");
     if (values_out.is_none()) {
-        values = py::array_t<double, py::array::c_style>({kRows, n});
-        status = py::array_t<std::uint32_t, py::array::c_style>(n);
+        // One block for both arrays, values first (64-byte aligned), status after them.
+        const std::size_t value_bytes = static_cast<std::size_t>(kRunRows * n) * sizeof(double);
+        const std::size_t bytes = value_bytes + static_cast<std::size_t>(n) * sizeof(std::uint32_t);
+        auto* block = new OutputBlock{m.pool, m.pool->take(bytes), bytes};
+        const py::capsule owner(block, [](void* b) {
+            auto* ob = static_cast<OutputBlock*>(b);
+            ob->pool->give(ob->memory, ob->bytes);
+            delete ob;
+        });
+        values = py::array_t<double, py::array::c_style>({kRunRows, n}, static_cast<double*>(block->memory), owner);
+        status = py::array_t<std::uint32_t, py::array::c_style>(
+            {n}, reinterpret_cast<std::uint32_t*>(static_cast<char*>(block->memory) + value_bytes), owner);
     } else {
         values = py::array_t<double, py::array::c_style>::ensure(values_out);
         status = py::array_t<std::uint32_t, py::array::c_style>::ensure(status_out);
         if (!values || !status || values.ptr() != values_out.ptr() || status.ptr() != status_out.ptr() || values.ndim() != 2 ||
-            values.shape(0) != kRows || values.shape(1) != n || status.ndim() != 1 || status.shape(0) != n || !values.writeable() ||
+            values.shape(0) != kRunRows || values.shape(1) != n || status.ndim() != 1 || status.shape(0) != n || !values.writeable() ||
             !status.writeable()) {
             PyErr_Clear();
             throw py::value_error("out: expected the Loads of an earlier run of " + std::to_string(n) + " steps");
@@ -131,6 +219,9 @@ py::tuple run(Model& m, const py::handle& time_value, const py::handle& h_value,
     std::uint32_t* st = status.mutable_data();
     py::ssize_t bad = -1;
     aero::SectionInput bad_input;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    aero::LoadVector quasi_static{nan, nan, nan};  // of the first valid sample
+    bool have_quasi_static = false;
     {
         py::gil_scoped_release release;
         std::lock_guard<std::mutex> lock(m.busy);
@@ -146,8 +237,12 @@ py::tuple run(Model& m, const py::handle& time_value, const py::handle& h_value,
                 m.state = before;
                 break;
             }
-            pack(l, v + i, n);
+            pack_run(l, v + i, n);
             st[i] = l.status;
+            if (!have_quasi_static && l.valid()) {
+                quasi_static = l.quasi_static;
+                have_quasi_static = true;
+            }
         }
     }
     if (bad >= 0) {
@@ -161,7 +256,8 @@ py::tuple run(Model& m, const py::handle& time_value, const py::handle& h_value,
         throw py::value_error(std::string(name) + "[" + std::to_string(bad) + "] is " + number_text(value) +
                               ": every input must be finite (nothing was run, the state is unchanged)");
     }
-    return py::make_tuple(values, status);
+    return py::make_tuple(values, status, py::make_tuple(quasi_static.drag, quasi_static.lift, quasi_static.moment),
+                          m.model.parameters().influence_length);
 }
 
 const char* kStateDoc = R"doc(

@@ -105,12 +105,12 @@ class SectionModel(_core.SectionModel):
         time [s] (increasing), h [m, down], hdot [m/s, down], alpha [rad, nose-up, total],
         alphadot [rad/s], u [m/s, downwind], w [m/s, up].  A non-finite input raises ValueError
         naming it and changes nothing."""
-        return Loads(*self._step(time, h, hdot, alpha, alphadot, u, w))
+        return Loads._from_step(*self._step(time, h, hdot, alpha, alphadot, u, w))
 
     def trial(self, time, h, hdot, alpha, alphadot, u=0.0, w=0.0):
         """The Loads the sample would give, without changing the state (an implicit coupling's
         trial; step() with the same inputs then gives the same numbers)."""
-        return Loads(*self._trial(time, h, hdot, alpha, alphadot, u, w))
+        return Loads._from_step(*self._trial(time, h, hdot, alpha, alphadot, u, w))
 
     def run(self, time, h, hdot, alpha, alphadot, u=None, w=None, out=None):
         """Commits every sample of a history; returns Loads of arrays (one value per sample).
@@ -123,10 +123,11 @@ class SectionModel(_core.SectionModel):
         ValueError, naming the argument, for a wrong shape or length or a non-finite value (then
         nothing is stepped and the state is unchanged)."""
         if out is None:
-            return Loads(*self._run(time, h, hdot, alpha, alphadot, u, w))
-        if not isinstance(out, Loads) or np.ndim(out.status) != 1:
+            return Loads._from_run(*self._run(time, h, hdot, alpha, alphadot, u, w))
+        if not isinstance(out, Loads) or not hasattr(out, "_values"):
             raise ValueError("out: expected the Loads of an earlier run()")
-        self._run(time, h, hdot, alpha, alphadot, u, w, out._values, out.status)
+        _, _, out._quasi_static, out._influence_length = self._run(time, h, hdot, alpha, alphadot, u, w, out._values, out.status)
+        out._derive()  # the parts formed from the old numbers are stale
         return out
 
 

@@ -33,6 +33,25 @@ class LoadVector:
         return f"LoadVector(drag={self.drag!r}, lift={self.lift!r}, moment={self.moment!r})"
 
 
+class _DerivedVector(LoadVector):
+    """A LoadVector of a run whose components are formed on first use (see Loads._from_run)."""
+
+    __slots__ = ("_compute", "_cached")
+
+    def __init__(self, compute):
+        self._compute = compute
+        self._cached = None
+
+    def _components(self):
+        if self._cached is None:
+            self._cached = self._compute()
+        return self._cached
+
+    drag = property(lambda self: self._components()[0])
+    lift = property(lambda self: self._components()[1])
+    moment = property(lambda self: self._components()[2])
+
+
 class Loads:
     """The loads of a SectionModel step (floats) or run (arrays, one value per sample).
 
@@ -51,12 +70,49 @@ class Loads:
     them and ``to_dict()`` gives them all (e.g. for ``pandas.DataFrame(loads.to_dict())``).
     """
 
-    def __init__(self, values, status):
-        self._values = values
+    @classmethod
+    def _from_step(cls, values, status):
+        """From the 16 packed numbers of one sample (python/src/section_model.cpp, kRows)."""
+        self = cls.__new__(cls)
         self.status = status
         for p, part in enumerate(_PARTS):
             setattr(self, part, LoadVector(values[3 * p], values[3 * p + 1], values[3 * p + 2]))
         self.effective_angle = values[15]
+        return self
+
+    @classmethod
+    def _from_run(cls, values, status, quasi_static, influence_length):
+        """From run()'s 9 rows (kRunRows): total, self-excited lift and moment, buffeting, effective
+        angle; the quasi-static part (the same every valid sample), the self-excited drag (0) and
+        nodal = influence_length * total are formed here on first use, the same doubles as the
+        model's (NaN where a sample is invalid, as there)."""
+        self = cls.__new__(cls)
+        self._values, self.status = values, status
+        self._quasi_static, self._influence_length = quasi_static, influence_length
+        self._derive()
+        return self
+
+    def _derive(self):
+        # The closures hold the arrays, not self: no reference cycle, so the memory of a run
+        # goes back to its model the moment the last of its arrays is dropped.
+        v, status, constants, length = self._values, self.status, self._quasi_static, self._influence_length
+        self.total = LoadVector(v[0], v[1], v[2])
+        self.buffeting = LoadVector(v[5], v[6], v[7])
+        self.effective_angle = v[8]
+
+        def quasi_static():
+            bad = (status & INVALID_MASK) != 0
+            return tuple(np.where(bad, np.nan, np.full(len(bad), c)) for c in constants)
+
+        def self_excited():
+            return np.where((status & INVALID_MASK) != 0, np.nan, 0.0), v[3], v[4]
+
+        def nodal():
+            return tuple(length * c for c in (v[0], v[1], v[2]))  # section_model.cpp: l * total
+
+        self.quasi_static = _DerivedVector(quasi_static)
+        self.self_excited = _DerivedVector(self_excited)
+        self.nodal = _DerivedVector(nodal)
 
     @property
     def drag(self):

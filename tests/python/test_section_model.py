@@ -199,3 +199,22 @@ def test_loads_parts_add_up_and_have_the_documented_signs():
     np.testing.assert_array_equal(loads.nodal.moment, 10.0 * loads.moment)
     assert loads["self_excited_lift"] is loads.self_excited.lift and set(loads.to_dict()) == set(loads.keys())
     assert loads.total.as_array().shape == (n, 3)
+
+
+def test_a_later_run_never_writes_into_arrays_still_in_use():
+    # run() takes the memory of dropped results back (python/src/section_model.cpp, OutputPool):
+    # only of results whose every array is gone.
+    x = forced_history()
+    y = {k: (v + 100.0 if k == "time" else v * 0.5) for k, v in x.items()}
+    model = windloads.SectionModel("akashi", 40.0)
+    first = model.run(**x)
+    lift = first.lift  # a view of the first run's memory
+    kept = lift.copy()
+    nodal = first.nodal.moment
+    del first
+    second = model.run(**y)
+    np.testing.assert_array_equal(lift, kept)
+    assert not np.shares_memory(second.lift, lift)
+    del lift, nodal
+    third = model.run(**{k: (v + 200.0 if k == "time" else v) for k, v in x.items()})
+    assert np.all(np.isfinite(third.lift[:10])) and not np.shares_memory(third.lift, second.lift)

@@ -46,7 +46,7 @@ gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES
 add_executable(windloads-python-reference python/reference_main.cpp)
 target_link_libraries(windloads-python-reference PRIVATE windloads_cli)
 set_target_properties(windloads-python-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
-set(windloads_python_tests test_section_model test_deck test_errors test_turbulence_and_flutter test_docstrings
+set(windloads_python_tests test_section_model test_deck test_errors test_turbulence_and_flutter test_docstrings test_gil
     test_client test_python_solver test_install)
 set(windloads_python_process_tests test_client test_python_solver test_install)  # start processes
 foreach(test ${windloads_python_tests})

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -70,9 +71,15 @@ py::dict modes(const py::handle& structure_value, const py::handle& deck_value, 
     const auto system = system_of(structure_value, deck_value, span_value, air_density);
     const auto speeds = vector_argument(speeds_value, "speeds");
     require_finite(speeds, "speeds", "wind speeds must be finite and > 0");
+    for (py::ssize_t i = 0; i < speeds.shape(0); ++i) {
+        if (!(speeds.at(i) > 0.0)) throw py::value_error("speeds[" + std::to_string(i) + "]: wind speeds must be > 0 [m/s]");
+    }
     const py::ssize_t n = speeds.shape(0), k = static_cast<py::ssize_t>(system.structure.modes.size());
     py::array_t<double> frequency({n, k}), damping({n, k});
     py::array_t<bool> converged({n, k});
+    std::fill(frequency.mutable_data(), frequency.mutable_data() + n * k, std::nan(""));
+    std::fill(damping.mutable_data(), damping.mutable_data() + n * k, std::nan(""));
+    std::fill(converged.mutable_data(), converged.mutable_data() + n * k, false);
     {
         py::gil_scoped_release release;
         for (py::ssize_t i = 0; i < n; ++i) {

@@ -275,6 +275,8 @@ void init_section_model(py::module_& module) {
         .def_property_readonly("steps", [](const State& s) { return s.state.steps; }, "Samples committed.")
         .def_property_readonly("time", [](const State& s) { return s.state.time; }, "Time of the last committed sample [s].")
         .def_property_readonly("started", [](const State& s) { return s.state.started; }, "True once a sample is committed.")
+        .def("__copy__", [](const State& s) { return s; })
+        .def("__deepcopy__", [](const State& s, const py::dict&) { return s; }, py::arg("memo"))
         .def("__repr__", [](const State& s) {
             return "SectionState(steps=" + std::to_string(s.state.steps) + ", time=" + number_text(s.state.time) + ")";
         });

@@ -55,6 +55,17 @@ _SIGNS = """
 """
 
 
+def _sample(*values):
+    """One sample's numbers as floats; ValueError naming the one that is not a number."""
+    out = []
+    for name, value in zip(("time", "h", "hdot", "alpha", "alphadot", "u", "w"), values):
+        try:
+            out.append(float(value))
+        except (TypeError, ValueError):
+            raise ValueError(f"{name}: expected a number, got {type(value).__name__}") from None
+    return out
+
+
 class SectionModel(_core.SectionModel):
     __doc__ = """Wind loads on one deck section in the time domain: quasi-static + self-excited (indicial
     functions, exact infinite memory) + buffeting, the C++ aero::SectionModel bit for bit.
@@ -105,12 +116,12 @@ class SectionModel(_core.SectionModel):
         time [s] (increasing), h [m, down], hdot [m/s, down], alpha [rad, nose-up, total],
         alphadot [rad/s], u [m/s, downwind], w [m/s, up].  A non-finite input raises ValueError
         naming it and changes nothing."""
-        return Loads._from_step(*self._step(time, h, hdot, alpha, alphadot, u, w))
+        return Loads._from_step(*self._step(*_sample(time, h, hdot, alpha, alphadot, u, w)))
 
     def trial(self, time, h, hdot, alpha, alphadot, u=0.0, w=0.0):
         """The Loads the sample would give, without changing the state (an implicit coupling's
         trial; step() with the same inputs then gives the same numbers)."""
-        return Loads._from_step(*self._trial(time, h, hdot, alpha, alphadot, u, w))
+        return Loads._from_step(*self._trial(*_sample(time, h, hdot, alpha, alphadot, u, w)))
 
     def run(self, time, h, hdot, alpha, alphadot, u=None, w=None, out=None):
         """Commits every sample of a history; returns Loads of arrays (one value per sample).

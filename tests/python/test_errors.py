@@ -82,6 +82,12 @@ def test_bad_arrays_raise_value_errors_naming_the_argument():
     for kwargs, message in cases:
         with pytest.raises(ValueError, match=message):
             model.run(**kwargs)
+    with pytest.raises(ValueError, match="^hdot: expected a number, got ndarray$"):
+        model.step(0.0, 0.0, np.zeros(2), 0.0, 0.0)
+    with pytest.raises(ValueError, match="^time: expected a number, got NoneType$"):
+        model.trial(None, 0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(ValueError, match="^out: expected the Loads of an earlier run of 10 steps$"):
+        model.run(**x, out=windloads.SectionModel("akashi", 40.0).run(**history(5)))
     assert model.steps == 0
 
 
@@ -134,6 +140,8 @@ def test_invalid_parameters_raise_value_errors_with_the_cpp_message():
         windloads.turbulence("akashi_8")
     with pytest.raises(ValueError, match="give deck= .* or span="):
         windloads.flutter("tsurumi_section")
+    with pytest.raises(ValueError, match=r"^speeds\[1\]: wind speeds must be > 0"):
+        windloads.aeroelastic_modes("tsurumi_section", [50.0, 0.0], deck="tsurumi")
 
 
 def test_client_errors(tmp_path):

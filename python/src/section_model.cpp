@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <utility>
 
 #include "aero/state_codec.hpp"
 #include "deck.hpp"
@@ -49,25 +50,25 @@ inline void pack_run(const aero::SectionLoads& l, double* v, py::ssize_t stride)
     v[8 * stride] = l.effective_angle;
 }
 
-inline void pack(const aero::SectionLoads& l, double* v, py::ssize_t stride) {
+inline void pack(const aero::SectionLoads& l, double* v) {
     const aero::LoadVector* parts[] = {&l.total, &l.quasi_static, &l.self_excited, &l.buffeting, &l.nodal};
-    for (py::ssize_t p = 0; p < 5; ++p) {
-        v[(3 * p) * stride] = parts[p]->drag;
-        v[(3 * p + 1) * stride] = parts[p]->lift;
-        v[(3 * p + 2) * stride] = parts[p]->moment;
+    for (std::size_t p = 0; p < 5; ++p) {
+        v[3 * p] = parts[p]->drag;
+        v[3 * p + 1] = parts[p]->lift;
+        v[3 * p + 2] = parts[p]->moment;
     }
-    v[15 * stride] = l.effective_angle;
+    v[15] = l.effective_angle;
 }
 
 const char* const kInputNames[] = {"time", "h", "hdot", "alpha", "alphadot", "u", "w"};
 
-// The first non-finite field of a sample (the model flagged one), for the message.
-const char* non_finite_field(const aero::SectionInput& in) {
+// The first non-finite field of a sample (the model flagged one) and its value, for the message.
+std::pair<const char*, double> non_finite_field(const aero::SectionInput& in) {
     const double fields[] = {in.time, in.h, in.hdot, in.alpha, in.alphadot, in.u, in.w};
     for (int i = 0; i < 7; ++i) {
-        if (!std::isfinite(fields[i])) return kInputNames[i];
+        if (!std::isfinite(fields[i])) return {kInputNames[i], fields[i]};
     }
-    return "an input";
+    return {"an input", 0.0};
 }
 
 std::string number_text(double x) { return std::string(py::str(py::float_(x))); }
@@ -157,17 +158,12 @@ py::tuple one_sample(Model& m, double time, double h, double hdot, double alpha,
         l = commit ? m.model.step(m.state, in) : m.model.trial(m.state, in);
     }
     if (l.status & aero::status::non_finite_input) {
-        const char* name = non_finite_field(in);
-        const double fields[] = {time, h, hdot, alpha, alphadot, u, w};
-        double value = 0.0;
-        for (int i = 0; i < 7; ++i) {
-            if (std::string(kInputNames[i]) == name) value = fields[i];
-        }
+        const auto [name, value] = non_finite_field(in);
         throw py::value_error(std::string(name) + " is " + number_text(value) +
                               ": every input of a step must be finite (the state is unchanged)");
     }
     py::array_t<double> values(kRows);
-    pack(l, values.mutable_data(), 1);
+    pack(l, values.mutable_data());
     return py::make_tuple(values, l.status);
 }
 
@@ -246,13 +242,7 @@ py::tuple run(Model& m, const py::handle& time_value, const py::handle& h_value,
         }
     }
     if (bad >= 0) {
-        const char* name = non_finite_field(bad_input);
-        const double fields[] = {bad_input.time, bad_input.h, bad_input.hdot, bad_input.alpha, bad_input.alphadot, bad_input.u,
-                                 bad_input.w};
-        double value = 0.0;
-        for (int i = 0; i < 7; ++i) {
-            if (std::string(kInputNames[i]) == name) value = fields[i];
-        }
+        const auto [name, value] = non_finite_field(bad_input);
         throw py::value_error(std::string(name) + "[" + std::to_string(bad) + "] is " + number_text(value) +
                               ": every input must be finite (nothing was run, the state is unchanged)");
     }

@@ -12,7 +12,6 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(windloads_python_build_dir ${PROJECT_BINARY_DIR}/python/windloads)
 set(windloads_python_install_dir ${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages/windloads)
-set(windloads_python_install_dir ${windloads_python_install_dir} PARENT_SCOPE)
 
 # No link-time optimisation of the module (pybind11's default in Release): the model's step is in
 # libwindloads_aero, which LTO of the module cannot reach, and gcc's LTO linker warns about its jobs.

@@ -44,7 +44,6 @@ SpanSection = _core.SpanSection
 Client = _core.Client
 
 status = _results._Status(_core._status_bits)
-_results.INVALID_MASK = status.INVALID_MASK
 
 _SIGNS = """
     Sign convention (Scanlan's): h, hdot positive DOWN; alpha nose-up (windward edge up), total

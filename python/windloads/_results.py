@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from . import _core
+
 # The order of the packed rows the C++ half writes (python/src/section_model.cpp, kRows).
 _PARTS = ("total", "quasi_static", "self_excited", "buffeting", "nodal")
 _COMPONENTS = ("drag", "lift", "moment")
@@ -188,7 +190,7 @@ class _Status:
         return "windloads.status(" + ", ".join(f"{n}={v}" for n, v in vars(self).items()) + ")"
 
 
-INVALID_MASK = None  # set by __init__ from the C++ constants
+INVALID_MASK = _core._status_bits["INVALID_MASK"]  # the bits of an invalid load (idl/windloads.idl)
 
 
 class FunctionFit:

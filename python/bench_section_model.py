@@ -49,16 +49,14 @@ def best_of(repeats, f):
 
 
 def cpp_step_ns(build):
-    """BM_SectionStep/exact's time per step [ns] from windloads-bench (Google Benchmark, JSON)."""
+    """BM_SectionStep/exact's CPU time per step [ns] from windloads-bench (Google Benchmark,
+    JSON): the fastest of 5 repetitions, as the Python figures are the fastest of theirs."""
     exe = build / "bin" / "windloads-bench"
     out = subprocess.run([str(exe), "--benchmark_filter=BM_SectionStep/exact", "--benchmark_format=json",
-                          "--benchmark_repetitions=3", "--benchmark_report_aggregates_only=true"],
-                         capture_output=True, text=True, check=True)
-    runs = json.loads(out.stdout)["benchmarks"]
+                          "--benchmark_repetitions=5"], capture_output=True, text=True, check=True)
     scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}
-    best = [r for r in runs if r.get("aggregate_name") in ("median", None)]
-    r = best[0]
-    return r["cpu_time"] * scale[r["time_unit"]]
+    runs = [r for r in json.loads(out.stdout)["benchmarks"] if r.get("run_type") == "iteration"]
+    return min(r["cpu_time"] * scale[r["time_unit"]] for r in runs)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -187,7 +185,7 @@ def main():
     model = windloads.SectionModel(deck, U)
     x = inputs(args.steps, model)
 
-    cpp = cpp_step_ns(args.build)
+    cpp = cpp_step_ns(args.build)  # again after the Python runs: the faster of the two
 
     # The first run of the process writes into new memory (a page fault per page on first
     # touch); a run after the arrays of an earlier one were dropped gets that memory back from
@@ -209,16 +207,16 @@ def main():
         model.run(**x, out=reused)
 
     t_into = best_of(args.repeats, into) / args.steps * 1e9
+    cpp = min(cpp, cpp_step_ns(args.build))
 
     n = args.plain_steps
     small = {k: v[:n] for k, v in x.items()}
     rho = model.parameters["air_density"]
-    start = clock()
+    plain_runs = 3
+    t_python = best_of(plain_runs, lambda: plain_python(deck, U, rho, small, n)) / n * 1e9
+    t_numpy = best_of(plain_runs, lambda: plain_numpy(deck, U, rho, small, n)) / n * 1e9
     py_drag, py_lift, py_moment = plain_python(deck, U, rho, small, n)
-    t_python = (clock() - start) / n * 1e9
-    start = clock()
     np_drag, np_lift, np_moment = plain_numpy(deck, U, rho, small, n)
-    t_numpy = (clock() - start) / n * 1e9
     model.reset()
     ref = model.run(**small)
     agreement = max(np.max(np.abs(a - b)) / np.max(np.abs(b)) for a, b in
@@ -226,7 +224,7 @@ def main():
     plain = min(t_python, t_numpy)
 
     print(f"SectionModel step, Akashi, all four functions + gust channels, ds = {DS}, with gusts (CPU time per step)")
-    print(f"  C++ windloads-bench BM_SectionStep/exact          {cpp:9.1f} ns/step")
+    print(f"  C++ windloads-bench BM_SectionStep/exact (best of 10) {cpp:9.1f} ns/step")
     print(f"  Python SectionModel.run, {args.steps:.0e} steps:")
     print(f"    repeated (best of {args.repeats}; memory of dropped results)  {t_run:9.1f} ns/step  {1e9 / t_run:10.3g} steps/s  "
           f"{t_run / cpp:5.2f}x the C++ step")
@@ -234,8 +232,8 @@ def main():
           f"{t_into / cpp:5.2f}x the C++ step")
     print(f"    first run of the process (new memory)       {t_first:9.1f} ns/step  {1e9 / t_first:10.3g} steps/s  "
           f"{t_first / cpp:5.2f}x the C++ step")
-    print(f"  plain Python loop ({n} steps)                 {t_python:9.1f} ns/step  {t_python / t_run:8.0f}x run's time")
-    print(f"  plain NumPy-per-step loop ({n} steps)         {t_numpy:9.1f} ns/step  {t_numpy / t_run:8.0f}x run's time")
+    print(f"  plain Python loop ({n} steps, best of {plain_runs})      {t_python:9.1f} ns/step  {t_python / t_run:8.0f}x run's time")
+    print(f"  plain NumPy-per-step loop ({n} steps, best of {plain_runs}) {t_numpy:9.1f} ns/step  {t_numpy / t_run:8.0f}x run's time")
     print(f"  (the plain loops agree with run to {agreement:.1e} relative)")
     print(f"targets (repeated run): <= 1.5x the C++ step: {'met' if t_run <= 1.5 * cpp else 'MISSED'} ({t_run / cpp:.2f}x); "
           f">= 100x faster than the faster plain loop: {'met' if plain >= 100 * t_run else 'MISSED'} ({plain / t_run:.0f}x)")

@@ -191,6 +191,10 @@ set(windloads_executables windloads-section windloads-motion windloads-record wi
     windloads-validate windloads-fit windloads-flutter windloads-bench windloads-client-example
     windloads-fortran-example)
 
+# The Python package (import windloads): build/python/windloads/, installed into the prefix's
+# dist-packages (python/CMakeLists.txt).
+add_subdirectory(python)
+
 # ---------------------------------------------------------------------------------------------
 # Install: cmake --install build --prefix P
 install(TARGETS ${windloads_executables} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,13 +6,16 @@ Run by ctest (tests/CMakeLists.txt) with WINDLOADS_BUILD_DIR set; DDS domains 13
 """
 import os
 import shutil
+import site
 import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
 import pytest
 
 BUILD = Path(os.environ["WINDLOADS_BUILD_DIR"])
+PYTHON_PACKAGES = f"lib/python{sys.version_info.major}.{sys.version_info.minor}/dist-packages"  # of this interpreter
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE.parents[1]
 
@@ -205,3 +208,24 @@ def test_the_issue_report_a_copied_span_file_runs_outside_the_repository(moved_p
     assert unknown.returncode == 2, unknown.stderr
     assert "no span named 'no_such_span' (looked in: " in unknown.stderr, unknown.stderr
     assert str(moved_prefix / "share/windloads/config/spans/no_such_span.yaml") in unknown.stderr, unknown.stderr
+
+
+def test_the_python_package_lands_on_debians_path_and_imports_from_the_moved_prefix(moved_prefix, tmp_path):
+    # P/lib/python3.X/dist-packages is on Debian's default path for P = /usr/local.
+    assert f"/usr/local/{PYTHON_PACKAGES}" in site.getsitepackages()
+    package = moved_prefix / PYTHON_PACKAGES / "windloads"
+    assert (package / "__init__.py").is_file() and list(package.glob("_core.*.so"))
+    env = clean_env(moved_prefix, PYTHONPATH=str(moved_prefix / PYTHON_PACKAGES))  # nothing of the build tree
+    script = ("import windloads, numpy as np\n"
+              "print(windloads.__file__)\n"
+              "m = windloads.SectionModel('akashi', 40.0)\n"
+              "l = m.run(np.arange(5) * 0.01, np.zeros(5), np.zeros(5), np.full(5, 0.01), np.zeros(5))\n"
+              "print(windloads.Span.load('akashi_8').sections[0].deck_file)\n"
+              "print(len(l), bool(l.valid.all()))\n")
+    out = subprocess.run([sys.executable, "-c", script], env=env, cwd=tmp_path, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    lines = out.stdout.splitlines()
+    assert lines[0].startswith(str(package))
+    assert lines[1].startswith(str(moved_prefix / "share/windloads/config"))
+    assert lines[2] == "5 True"
+    assert (moved_prefix / "share/windloads/examples/python/coupled_modal_beam.py").is_file()

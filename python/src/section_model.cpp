@@ -277,7 +277,8 @@ void init_section_model(py::module_& module) {
                          double influence_length, const std::string& gust_admittance, bool along_wind_gust_terms,
                          bool vertical_gust_drag_terms, const std::string& memory, const std::string& interpolation,
                          const std::string& initial_history, const std::optional<double>& time_step,
-                         const std::optional<double>& thesis_step, double thesis_memory_length, const std::string& thesis_kernel) {
+                         const std::optional<double>& thesis_step, double thesis_memory_length, const std::string& thesis_kernel,
+                         const std::string& thesis_pairing) {
                  auto deck = deck_argument(deck_value);
                  aero::SectionParameters p;
                  p.deck = deck->aero;
@@ -310,13 +311,17 @@ void init_section_model(py::module_& module) {
                  p.thesis.kernel = choice_argument(thesis_kernel, "thesis_kernel", {"tabulated", "on_the_fly"}) == 0
                                        ? aero::KernelEvaluation::tabulated
                                        : aero::KernelEvaluation::on_the_fly;
+                 p.thesis.pairing = choice_argument(thesis_pairing, "thesis_pairing", {"program", "printed"}) == 0
+                                        ? aero::ThesisPairing::program
+                                        : aero::ThesisPairing::printed;
                  return std::make_shared<Model>(std::move(p), std::move(deck));
              }),
              py::arg("deck"), py::arg("mean_wind_speed"), py::arg("air_density") = 1.225, py::arg("static_angle") = 0.0,
              py::arg("influence_length") = 1.0, py::arg("gust_admittance") = "wagner_type",
              py::arg("along_wind_gust_terms") = true, py::arg("vertical_gust_drag_terms") = true, py::arg("memory") = "exact",
              py::arg("interpolation") = "quadratic", py::arg("initial_history") = "rest", py::arg("time_step") = py::none(),
-             py::arg("thesis_step") = py::none(), py::arg("thesis_memory_length") = 20.0, py::arg("thesis_kernel") = "tabulated")
+             py::arg("thesis_step") = py::none(), py::arg("thesis_memory_length") = 20.0, py::arg("thesis_kernel") = "tabulated",
+             py::arg("thesis_pairing") = "program")
         // SectionModel.from_span(span, id) (Python) calls this form, so that it makes the Python class.
         .def(py::init([](const py::handle& span_value, int id) {
                 const auto span = span_argument(span_value);
@@ -364,7 +369,8 @@ void init_section_model(py::module_& module) {
                                 "interpolation"_a = p.interpolation == aero::InputInterpolation::quadratic ? "quadratic" : "linear",
                                 "initial_history"_a = p.initial_history == aero::InitialHistory::rest ? "rest" : "steady",
                                 "thesis_step"_a = p.thesis.step, "thesis_memory_length"_a = p.thesis.memory_length,
-                                "thesis_kernel"_a = p.thesis.kernel == aero::KernelEvaluation::tabulated ? "tabulated" : "on_the_fly");
+                                "thesis_kernel"_a = p.thesis.kernel == aero::KernelEvaluation::tabulated ? "tabulated" : "on_the_fly",
+                                "thesis_pairing"_a = p.thesis.pairing == aero::ThesisPairing::program ? "program" : "printed");
             }, "Every parameter of the model (a dict; thesis_step is ds, the thesis scheme's fixed step).");
 }
 

@@ -73,7 +73,8 @@ class SectionModel(_core.SectionModel):
                  influence_length=1.0, gust_admittance="wagner_type",
                  along_wind_gust_terms=True, vertical_gust_drag_terms=True, memory="exact",
                  interpolation="quadratic", initial_history="rest", time_step=None,
-                 thesis_step=None, thesis_memory_length=20.0, thesis_kernel="tabulated")
+                 thesis_step=None, thesis_memory_length=20.0, thesis_kernel="tabulated",
+                 thesis_pairing="program")
 
     - deck: a windloads.Deck, or a deck name or path (Deck.load);
     - mean_wind_speed U [m/s] > 0; air_density rho [kg/m^3]; static_angle alpha_s [rad], the
@@ -84,9 +85,11 @@ class SectionModel(_core.SectionModel):
     - along_wind_gust_terms: the 2 C u/U terms; vertical_gust_drag_terms: (C_D' + C_L) w/U in
       drag and -C_D w/U in lift;
     - memory: "exact" (recursive, infinite memory, any step) or "thesis" (the thesis' truncated
-      sum eq. 6.3 at one fixed step, a reference only: give time_step [s], for ds = 2 U dt / B as
-      a span config computes it, or thesis_step = ds directly; thesis_memory_length s_L;
-      thesis_kernel "tabulated" or "on_the_fly");
+      rectangle sum at one fixed step, a reference only: give time_step [s], for ds = 2 U dt / B
+      as a span config computes it, or thesis_step = ds directly; thesis_memory_length s_L
+      (float("inf"): the whole history); thesis_kernel "tabulated" or "on_the_fly";
+      thesis_pairing "program" (as the thesis' program computes it: the kernel at (m + 1) ds) or
+      "printed" (as its eq. 6.3 prints it: the kernel at m ds));
     - interpolation of the input between samples (exact memory): "quadratic" or "linear";
     - initial_history: "rest" (the first sample is a step input) or "steady" (held since ever).
 

@@ -74,6 +74,11 @@ function(windloads_public_library target export_name)
     VERSION ${PROJECT_VERSION}
     SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}  # 0.x: a minor release may break the ABI
     INSTALL_RPATH "$ORIGIN")
+  # Calls inside the library go straight to its own functions (inlined within a file, bound
+  # locally across files, no PLT), as when it was static: a shared library's exported functions
+  # are otherwise interposable, each call an indirect jump (docs/results.md, "Speed").
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+  target_link_options(${target} PRIVATE "LINKER:-Bsymbolic-functions")
   target_include_directories(${target}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

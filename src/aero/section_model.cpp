@@ -120,9 +120,9 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
             // Within a factor kQuadraticStepRatio a step input's loads stay within 13% of the
             // piecewise-linear input's peak; outside it, and next to a flagged discontinuity,
             // linear (previous = 0).  Uniform steps, as in the accuracy tables, stay quadratic.
-            const double ratio = state.last_step / ds;  // 0 on the second sample: linear
-            const bool quadratic = !in.discontinuous && state.linear_steps_left == 0 && ratio >= 1.0 / kQuadraticStepRatio &&
-                                   ratio <= kQuadraticStepRatio;
+            const double h = state.last_step;  // 0 on the second sample: linear
+            const bool quadratic = !in.discontinuous && state.linear_steps_left == 0 && kQuadraticStepRatio * h >= ds &&
+                                   h <= kQuadraticStepRatio * ds;
             const double previous = quadratic ? state.last_step : 0.0;
             if (!same_step(ds, state.weights_step) || !same_step(previous, state.weights_previous_step)) {
                 for (std::size_t c = 0; c < channel_count; ++c) {

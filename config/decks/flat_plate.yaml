@@ -3,7 +3,9 @@
 name: Thin flat plate
 source: >
   Wagner's function in R.T. Jones' approximation for the motion, Küssner's function (two terms,
-  s in semichords) for the vertical gust; C_L' = -2 pi, C_M' = pi/2 about mid-chord.
+  s in semichords) for the vertical gust; C_L' = -2 pi, C_M' = pi/2 about mid-chord. For pitch
+  too Wagner's function: the circulatory part only, not Theodorsen's plate (no three-quarter-chord
+  downwash of the pitch rate, no apparent mass), so not a reference for a plate's flutter.
 width: 1.0
 lift_slope: -6.283185307179586
 moment_slope: 1.5707963267948966

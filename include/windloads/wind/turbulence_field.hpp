@@ -15,10 +15,14 @@
 //
 // Streaming.  The field is made of blocks of B samples (B a power of two), each with its own
 // random phases drawn from (seed, component, block index), starting every B/2 samples, and
-// cross-faded with weights sin and cos over the half-block they share.  Independent Gaussian
-// blocks with sin^2 + cos^2 = 1 keep the variance, the cross-covariances and the Gaussian
-// distribution exactly; the crossfade multiplies the correlation at lag tau by
-// cos(pi tau / B), negligible at lags of the integral time scale when B dt is minutes long.
+// cross-faded with weights sin and cos over the half-block they share.  What holds: with
+// sin^2 + cos^2 = 1 at every sample, the variance and the zero-lag cross-covariances, averaged
+// over the random phases, are the target's exactly.  A block is a sum of cosines with random
+// phases, so the field is Gaussian only asymptotically, as the number of frequencies grows
+// (thousands per block: the tests' skewness and kurtosis are 0 and 3 within 0.05 and 0.1).  The
+// correlation at lag tau is multiplied by cos(pi tau / B) when both samples lie in the same two
+// blocks, and by a factor within sin^2(pi tau / (2 B)) of that when a block boundary lies
+// between them; both negligible at lags of the integral time scale when B dt is minutes long.
 // No seam (a block's weight is 0 at its ends), no period within any duration, and any sample
 // is a pure function of (settings, step): a restarted generator resumes the same field.
 #pragma once

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kUsage = R"(Usage: windloads-gust --span FILE [--wind FILE] [options]
+const char* kUsage = R"(Usage: windloads-gust --span NAME|FILE [--wind NAME|FILE] [options]
 
 Synthesises the turbulence u, w at every section of a span (spectra, intensities, length scales,
 coherence and seed from a wind config, config/wind/*.yaml; positions and mean speeds from the

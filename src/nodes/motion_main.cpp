@@ -19,7 +19,7 @@ namespace {
 
 static_assert(dds::kRecorderWindowSteps == 1024, "--help gives the window");
 
-const char* kUsage = R"(Usage: windloads-motion --span FILE [options]
+const char* kUsage = R"(Usage: windloads-motion --span NAME|FILE [options]
 
 The time master of a span: publishes the forced motion of every section (harmonic rotation or
 heave with a smooth start and a spanwise phase lag, or a CSV time history, as the span's 'motion'

@@ -19,7 +19,7 @@ namespace {
 
 static_assert(dds::kLoadHistoryDepth == 2048 && dds::kRecorderWindowSteps == 1024, "--help gives these numbers");
 
-const char* kUsage = R"(Usage: windloads-record --span FILE --out DIR [options]
+const char* kUsage = R"(Usage: windloads-record --span NAME|FILE --out DIR [options]
 
 Subscribes to the Load topic and writes one CSV per section, DIR/section_<id>.csv, with a header
 giving units and the sign convention. Checks that no step is missing or duplicated and prints a

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kUsage = R"(Usage: windloads-section --span FILE --section ID[,ID...] [options]
+const char* kUsage = R"(Usage: windloads-section --span NAME|FILE --section ID[,ID...] [options]
 
 One deck section of a span (or several, each as it would be alone): subscribes to the Motion
 topic (and to the Gust topic when the span's gust source is 'dds'), computes the section's wind loads with the indicial model for each motion

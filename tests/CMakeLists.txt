@@ -18,6 +18,7 @@ add_executable(windloads-unit-tests
   unit/test_load_csv.cpp
   unit/test_args.cpp
   unit/test_modal_structure.cpp
+  unit/test_flutter_search.cpp
   unit/test_latency_histogram.cpp
   unit/test_search_path.cpp)
 target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_cli windloads_span_config windloads_fit windloads_wind

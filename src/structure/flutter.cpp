@@ -53,6 +53,15 @@ Eigen::VectorXcd eigenvalues_at(const AeroelasticSpan& span, double U, double w)
 }
 }  // namespace
 
+const char* instability_name(Instability kind) {
+    switch (kind) {
+        case Instability::flutter: return "flutter";
+        case Instability::divergence: return "divergence";
+        case Instability::none: break;
+    }
+    return "none";
+}
+
 AeroelasticSpan section_span(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density) {
     return {independent_sections({s}), {deck}, {1.0}, air_density};
 }

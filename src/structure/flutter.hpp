@@ -28,11 +28,27 @@ struct ModalDamping {
 std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const aero::DeckAerodynamics& deck,
                                             double air_density, double mean_speed);
 
+// What the search found first: a mode's damping crossing zero (flutter), or the static
+// stiffness vanishing (divergence, zero frequency).
+enum class Instability { none, flutter, divergence };
+const char* instability_name(Instability kind);  // "none", "flutter", "divergence"
+
+// A speed of the search at which a mode's branch had no continuation (no eigenvalue with a
+// positive imaginary part continues it, or the frequency iteration did not settle).
+struct UnconvergedPoint {
+    double speed = 0.0;  // [m/s]
+    int mode = -1;
+};
+
 struct FlutterPoint {
     double speed = 0.0;      // [m/s]
     double frequency = 0.0;  // [Hz]
     int mode = -1;           // the structural mode it started from (section: 0 heave, 1 pitch)
     bool found = false;
+    Instability kind = Instability::none;
+    double divergence_speed = 0.0;  // [m/s] static divergence at any speed, 0 if none
+    int divergence_mode = -1;
+    std::vector<UnconvergedPoint> unconverged;
 };
 
 FlutterPoint flutter_speed(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density,

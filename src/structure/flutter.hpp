@@ -6,8 +6,15 @@
 //
 // with K = B w / U at the response frequency w.  For each mode, iterate w: evaluate the
 // derivatives at K, solve the 4x4 state eigenproblem, take the eigenvalue that continues the
-// mode, until w settles; its damping ratio is -Re(lambda)/|lambda|.  The flutter speed is the
-// lowest U at which a mode's damping crosses zero (bracketed on a speed grid, then bisection).
+// mode, until w settles; its damping ratio is -Re(lambda)/|lambda|.
+//
+// "Continues the mode": each structural mode's branch is followed up in speed from U -> 0 (where
+// the aerodynamic terms vanish), by its eigenvalue and its shape (MAC), with steps halved where
+// the branch moves fast or meets another; a branch that no oscillatory eigenvalue continues (it
+// went overdamped, or the iteration found nothing) is not converged there, and is reported.
+// The search ends at the lowest of: a converged branch's damping crossing zero between two
+// converged speeds (flutter; bracketed on a speed grid, then bisection), and the static
+// divergence speed, where the aeroelastic stiffness at zero frequency cancels the structure's.
 #pragma once
 
 #include <vector>
@@ -19,12 +26,12 @@
 namespace windloads::structure {
 
 struct ModalDamping {
-    double frequency = 0.0;  // [Hz]
-    double damping = 0.0;    // ratio of critical
-    bool converged = false;
+    double frequency = 0.0;  // [Hz] (NaN when not converged)
+    double damping = 0.0;    // ratio of critical (NaN when not converged)
+    bool converged = false;  // false: no eigenvalue continues the branch at this speed
 };
 
-// The two aeroelastic modes (started from heave and from pitch) at mean speed U.
+// The two aeroelastic modes (the branches started from heave and from pitch) at mean speed U.
 std::vector<ModalDamping> aeroelastic_modes(const SectionOscillator& s, const aero::DeckAerodynamics& deck,
                                             double air_density, double mean_speed);
 
@@ -40,13 +47,19 @@ struct UnconvergedPoint {
     int mode = -1;
 };
 
+// The first instability in [speed_min, speed_max]: flutter (speed, frequency, the mode whose
+// branch crossed) or static divergence (speed, frequency 0, the mode it softens; its speed may
+// lie below speed_min: the range is then statically unstable from its start); found = false and
+// kind none when neither.  divergence_speed is reported whatever the range (0: none at any
+// speed).  unconverged: every speed the search stepped through (grid, refined steps, bisection)
+// at which a branch was not converged; those are never counted as crossings.
 struct FlutterPoint {
     double speed = 0.0;      // [m/s]
     double frequency = 0.0;  // [Hz]
     int mode = -1;           // the structural mode it started from (section: 0 heave, 1 pitch)
     bool found = false;
     Instability kind = Instability::none;
-    double divergence_speed = 0.0;  // [m/s] static divergence at any speed, 0 if none
+    double divergence_speed = 0.0;  // [m/s]
     int divergence_mode = -1;
     std::vector<UnconvergedPoint> unconverged;
 };
@@ -66,7 +79,21 @@ struct AeroelasticSpan {
 };
 AeroelasticSpan section_span(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density);
 std::vector<ModalDamping> aeroelastic_modes(const AeroelasticSpan& span, double speed);
+// The branches at increasing speeds (finite, > 0; std::invalid_argument otherwise), one walk up
+// from U -> 0: [speed][mode].
+std::vector<std::vector<ModalDamping>> aeroelastic_branches(const AeroelasticSpan& span, const std::vector<double>& speeds);
 FlutterPoint flutter_speed(const AeroelasticSpan& span, double speed_min, double speed_max, int grid = 200);
+
+// Static divergence: the lowest U > 0 at which the static stiffness K - U^2 G is singular, G the
+// sections' aerodynamic stiffness at zero frequency per U^2 (the static moment slope q B^2 C_M'
+// times Phi_Ma(inf), the lift slope q B C_L' Phi_La(inf), projected on the modes); mode: the one
+// whose stiffness it cancels (largest participation factor).  found = false: none at any speed.
+struct StaticDivergence {
+    double speed = 0.0;  // [m/s]
+    int mode = -1;
+    bool found = false;
+};
+StaticDivergence static_divergence(const AeroelasticSpan& span);
 
 }  // namespace windloads::structure
 

@@ -316,7 +316,7 @@ TEST(FlutterSearch, NearlyEqualFrequenciesAreFollowedThroughTheirVeering) {
     // Pitch 0.298 Hz just under heave 0.300 Hz: the aerodynamic coupling mixes the two modes from
     // the lowest speeds on and their characters exchange (the branch started from heave ends up
     // lightly damped, the one from pitch takes the heave's aerodynamic damping and is lost near
-    // 67 m/s).  No flutter below 100 m/s.
+    // 67 m/s).  No flutter: the static divergence (closed form as in the test above) comes first.
     const auto deck = wide_plate();
     const auto s = section(0.300, 0.298);
     const auto points_at = section_fixed_points(deck, s);
@@ -335,7 +335,12 @@ TEST(FlutterSearch, NearlyEqualFrequenciesAreFollowedThroughTheirVeering) {
         }
     }
     ASSERT_EQ(brute_flutter(points_at, b).mode, -1);
-    EXPECT_FALSE(structure::flutter_speed(s, deck, kRho, 5.0, 100.0).found);
+    const double wa = 2.0 * kPi * s.pitch_frequency;
+    const double u_div = std::sqrt(2.0 * s.inertia * wa * wa / (kRho * deck.width * deck.width * deck.moment_slope));
+    const auto f = structure::flutter_speed(s, deck, kRho, 5.0, 100.0);
+    ASSERT_TRUE(f.found);
+    EXPECT_EQ(f.kind, structure::Instability::divergence);
+    EXPECT_NEAR(f.speed / u_div, 1.0, 1e-9);
 }
 
 TEST(FlutterSearch, AVanishingBranchIsReportedAndNeverACrossing) {

@@ -1,4 +1,5 @@
 // windloads-flutter: flutter speed of a section from a deck's indicial model (see --help).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,8 +21,12 @@ const char* kUsage = R"(Usage: windloads-flutter --deck NAME|FILE --structure NA
 
 Frequency domain: the deck's equivalent flutter derivatives (MODEL.md) in the equations of a
 section oscillator (config/structures/*.yaml); for each speed the two aeroelastic modes
-(frequency iteration, 4x4 eigenproblem); the flutter speed is the lowest speed at which a mode's
-damping crosses zero from above.
+(frequency iteration, 4x4 eigenproblem), each structural mode's branch followed up in speed by
+its eigenvalue and shape.  Prints the first instability: flutter (the lowest speed at which a
+mode's damping crosses zero from above between two converged speeds) or static divergence (the
+speed at which the aeroelastic stiffness at zero frequency cancels the structure's), and the
+speeds at which a branch did not converge (no oscillatory eigenvalue continues it: overdamped;
+never counted as a crossing).  Exit status 0 also when nothing is found in the range.
 With --span: the structure's modes (or every section on its own springs) with every section's
 deck, projected on the modes section by section (2n x 2n eigenproblem for n modes); the speeds
 of all sections scale together and U is the first section's.
@@ -34,8 +39,10 @@ Options:
   --structure NAME|FILE section oscillator, or modes with --span
   --air-density RHO     [kg/m^3] (default 1.225)
   --speed-min U         (default 5)      --speed-max U   (default 300)
-  --table N             also print the modes at N speeds over the range (default 12)
-  --csv FILE            write speed, frequency and damping of both modes on a fine grid
+  --table N             also print the modes at N speeds over the range (default 12; nan where
+                        a branch did not converge)
+  --csv FILE            write speed, frequency and damping of every mode on a fine grid (nan
+                        where a branch did not converge)
   --decay CSV           instead: the damping ratio and frequency of a free decay, from a column
                         of a windloads-solver CSV (default column alpha_1), after --skip seconds
                         (default 20); prints 'damping=.. frequency=..'
@@ -113,32 +120,64 @@ int run(int argc, char** argv) {
         for (std::size_t j = 1; j <= n; ++j) std::printf(" | %7s%zu [Hz] %6s%zu", "f", j, "zeta", j);
         std::printf("\n");
     }
-    for (long i = 0; i < rows; ++i) {
-        const double U = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(std::max(1L, rows - 1));
-        std::printf("%8.2f", U);
-        for (const auto& m : structure::aeroelastic_modes(system, U)) std::printf(" | %12.4f %8.5f", m.frequency, m.damping);
+    std::vector<double> table;
+    for (long i = 0; i < rows; ++i) table.push_back(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(std::max(1L, rows - 1)));
+    const auto table_modes = structure::aeroelastic_branches(system, table);
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        std::printf("%8.2f", table[i]);
+        for (const auto& m : table_modes[i]) std::printf(" | %12.4f %8.5f", m.frequency, m.damping);
         std::printf("\n");
     }
     if (args.has("--csv")) {
+        std::vector<double> speeds;
+        for (int i = 0; i <= 400; ++i) speeds.push_back(lo + (hi - lo) * i / 400.0);
+        const auto modes = structure::aeroelastic_branches(system, speeds);
         std::ofstream out(args.value("--csv"));
         out << "speed";
         for (std::size_t j = 1; j <= n; ++j) out << ",frequency_" << j << ",damping_" << j;
         out << '\n';
-        for (int i = 0; i <= 400; ++i) {
-            const double U = lo + (hi - lo) * i / 400.0;
-            out << U;
-            for (const auto& m : structure::aeroelastic_modes(system, U)) out << ',' << m.frequency << ',' << m.damping;
+        for (std::size_t i = 0; i < speeds.size(); ++i) {
+            out << speeds[i];
+            for (const auto& m : modes[i]) out << ',' << m.frequency << ',' << m.damping;
             out << '\n';
         }
     }
     const auto f = structure::flutter_speed(system, lo, hi);
-    if (!f.found) {
-        std::printf("no flutter between %.1f and %.1f m/s\n", lo, hi);
-        return cli::kExitOk;
+    auto name = [&](int mode) { return system.structure.modes[static_cast<std::size_t>(mode)].name.c_str(); };
+    const double pi = 3.14159265358979323846;
+    if (f.kind == structure::Instability::flutter) {
+        std::printf("flutter: U = %.3f m/s, f = %.4f Hz, K = %.4f (mode started from %s)\n", f.speed, f.frequency,
+                    width * 2.0 * pi * f.frequency / f.speed, name(f.mode));
+        if (f.divergence_speed > 0.0) {
+            std::printf("static divergence above it: U = %.3f m/s (mode started from %s)\n", f.divergence_speed, name(f.divergence_mode));
+        }
+    } else if (f.kind == structure::Instability::divergence) {
+        std::printf("static divergence: U = %.3f m/s, zero frequency (the aeroelastic stiffness cancels that of the mode started from %s)\n",
+                    f.speed, name(f.mode));
+    } else {
+        std::printf("no flutter and no static divergence between %.1f and %.1f m/s", lo, hi);
+        if (f.divergence_speed > 0.0) std::printf(" (static divergence at %.3f m/s)", f.divergence_speed);
+        std::printf("\n");
     }
-    std::printf("flutter: U = %.3f m/s, f = %.4f Hz, K = %.4f (mode started from %s)\n", f.speed, f.frequency,
-                width * 2.0 * 3.14159265358979323846 * f.frequency / f.speed, system.structure.modes[static_cast<std::size_t>(f.mode)].name.c_str());
-    std::printf("flutter_speed=%.6f\nflutter_mode=%d\nmodes=%zu\n", f.speed, f.mode + 1, n);
+    // The unconverged points, per mode: how many speeds of the search, from where to where.
+    for (std::size_t j = 0; j < n; ++j) {
+        int count = 0;
+        double first = 0.0, last = 0.0;
+        for (const auto& p : f.unconverged) {
+            if (p.mode != static_cast<int>(j)) continue;
+            first = count == 0 ? p.speed : std::min(first, p.speed);
+            last = count == 0 ? p.speed : std::max(last, p.speed);
+            ++count;
+        }
+        if (count > 0) {
+            std::printf("not converged: the mode started from %s, at %d speeds of the search from %.3f to %.3f m/s "
+                        "(no oscillatory eigenvalue continues its branch; not counted as crossings)\n",
+                        name(static_cast<int>(j)), count, first, last);
+        }
+    }
+    if (f.kind == structure::Instability::flutter) std::printf("flutter_speed=%.6f\nflutter_mode=%d\n", f.speed, f.mode + 1);
+    if (f.kind == structure::Instability::divergence) std::printf("divergence_speed=%.6f\ndivergence_mode=%d\n", f.speed, f.mode + 1);
+    std::printf("unconverged=%zu\nmodes=%zu\n", f.unconverged.size(), n);
     return cli::kExitOk;
 }
 

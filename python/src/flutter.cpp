@@ -1,11 +1,13 @@
 // windloads.flutter's C++ half: structure::flutter_speed of a section oscillator (deck +
-// structure) or of a span's modes (span + structure), as windloads-flutter sets them up.
+// structure) or of a span's modes (span + structure), as windloads-flutter sets them up, and
+// structure::aeroelastic_branches for windloads.aeroelastic_modes.
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "config/structure.hpp"
 #include "deck.hpp"
@@ -55,14 +57,22 @@ py::dict flutter(const py::handle& structure_value, const py::handle& deck_value
         py::gil_scoped_release release;
         f = structure::flutter_speed(system, speed_min, speed_max, grid);
     }
+    auto name = [&](int mode) { return py::str(system.structure.modes[static_cast<std::size_t>(mode)].name); };
     py::dict out;
     out["found"] = f.found;
+    out["kind"] = f.found ? py::object(py::str(structure::instability_name(f.kind))) : py::object(py::none());
     out["speed"] = f.found ? f.speed : std::nan("");
     out["frequency"] = f.found ? f.frequency : std::nan("");
     out["mode"] = f.found ? py::object(py::int_(f.mode)) : py::object(py::none());
-    out["mode_name"] = f.found ? py::object(py::str(system.structure.modes[static_cast<std::size_t>(f.mode)].name)) : py::object(py::none());
+    out["mode_name"] = f.found ? py::object(name(f.mode)) : py::object(py::none());
     // K = omega B / U of the first section's deck, as windloads-flutter prints it.
     out["reduced_frequency"] = f.found ? system.decks.front().width * 2.0 * 3.14159265358979323846 * f.frequency / f.speed : std::nan("");
+    const bool diverges = f.divergence_mode >= 0;
+    out["divergence_speed"] = diverges ? f.divergence_speed : std::nan("");
+    out["divergence_mode"] = diverges ? py::object(py::int_(f.divergence_mode)) : py::object(py::none());
+    py::list unconverged;
+    for (const auto& p : f.unconverged) unconverged.append(py::make_tuple(p.speed, p.mode));
+    out["unconverged"] = unconverged;
     return out;
 }
 
@@ -81,9 +91,16 @@ py::dict modes(const py::handle& structure_value, const py::handle& deck_value, 
     std::fill(damping.mutable_data(), damping.mutable_data() + n * k, std::nan(""));
     std::fill(converged.mutable_data(), converged.mutable_data() + n * k, false);
     {
+        // One walk up the distinct speeds in increasing order (the branches are followed from
+        // U -> 0), each result put back where its speed was asked for.
         py::gil_scoped_release release;
+        std::vector<double> sorted(speeds.data(), speeds.data() + n);
+        std::sort(sorted.begin(), sorted.end());
+        sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+        const auto walk = structure::aeroelastic_branches(system, sorted);
         for (py::ssize_t i = 0; i < n; ++i) {
-            const auto ms = structure::aeroelastic_modes(system, speeds.data()[i]);
+            const auto at = std::lower_bound(sorted.begin(), sorted.end(), speeds.data()[i]) - sorted.begin();
+            const auto& ms = walk[static_cast<std::size_t>(at)];
             for (py::ssize_t j = 0; j < k && j < static_cast<py::ssize_t>(ms.size()); ++j) {
                 frequency.mutable_at(i, j) = ms[static_cast<std::size_t>(j)].frequency;
                 damping.mutable_at(i, j) = ms[static_cast<std::size_t>(j)].damping;

@@ -208,18 +208,23 @@ def flutter(structure, deck=None, span=None, air_density=None, speed_min=5.0, sp
       section's deck projected on them, all sections' speeds scaled together (U is the first
       section's); air_density default the span's.
 
-    The speed is the lowest U in [speed_min, speed_max] at which a mode's damping crosses zero
-    (bracketed on `grid` speeds, then bisection).  Returns a FlutterPoint: speed [m/s],
-    frequency [Hz], mode (0-based index of the structural mode), mode_name, reduced_frequency
-    K = omega B / U, found.
+    Each structural mode's branch is followed up in speed by its eigenvalue and shape.  The result
+    is the first instability in [speed_min, speed_max]: flutter, the lowest U at which a branch's
+    damping crosses zero between two converged speeds (bracketed on `grid` speeds, then
+    bisection), or static divergence, where the aeroelastic stiffness at zero frequency cancels
+    the structure's.  Returns a FlutterPoint: kind ('flutter', 'divergence' or None), speed
+    [m/s], frequency [Hz], mode (0-based index of the structural mode), mode_name,
+    reduced_frequency K = omega B / U, found, divergence_speed, divergence_mode, and unconverged,
+    the (speed, mode) pairs at which a branch did not converge (never counted as crossings).
     """
     return FlutterPoint(_core._flutter(structure, deck, span, air_density, float(speed_min), float(speed_max), int(grid)))
 
 
 def aeroelastic_modes(structure, speeds, deck=None, span=None, air_density=None):
     """Frequency [Hz] and damping ratio of every aeroelastic mode at each wind speed [m/s]
-    (structure::aeroelastic_modes), set up as in flutter().  Returns a dict: frequency,
-    damping, converged (arrays (len(speeds), modes)), mode_names."""
+    (structure::aeroelastic_branches: each structural mode's branch followed up in speed), set up
+    as in flutter().  Returns a dict: frequency, damping, converged (arrays (len(speeds), modes);
+    NaN where a branch did not converge), mode_names."""
     return _core._aeroelastic_modes(structure, deck, span, air_density, speeds)
 
 

@@ -213,18 +213,30 @@ class FunctionFit:
 
 
 class FlutterPoint:
-    """A flutter point: ``speed`` U [m/s] (of the first section for a span), ``frequency`` [Hz],
-    ``mode`` (index of the structural mode it started from, 0-based; a section oscillator's
-    modes are 0 heave, 1 pitch), ``mode_name``, ``reduced_frequency`` K = omega B / U, ``found``
-    (False: no flutter in the speed range; the numbers are then NaN / None)."""
+    """The first instability in the speed range (structure::FlutterPoint).
+
+    - ``kind``: ``"flutter"`` (a mode's damping crosses zero), ``"divergence"`` (static: the
+      aeroelastic stiffness at zero frequency cancels the structure's), or None;
+    - ``speed`` U [m/s] (of the first section for a span), ``frequency`` [Hz] (0 for divergence),
+      ``mode`` (index of the structural mode it started from, 0-based; a section oscillator's
+      modes are 0 heave, 1 pitch), ``mode_name``, ``reduced_frequency`` K = omega B / U;
+    - ``found`` (False: neither in the speed range; the numbers are then NaN / None);
+    - ``divergence_speed`` [m/s] and ``divergence_mode``: the static divergence at any speed
+      (NaN / None: none);
+    - ``unconverged``: (speed, mode) of every speed of the search at which a mode's branch did not
+      converge (no oscillatory eigenvalue continues it); never counted as crossings."""
 
     def __init__(self, d):
         self.found = d["found"]
+        self.kind = d["kind"]
         self.speed = d["speed"]
         self.frequency = d["frequency"]
         self.mode = d["mode"]
         self.mode_name = d["mode_name"]
         self.reduced_frequency = d["reduced_frequency"]
+        self.divergence_speed = d["divergence_speed"]
+        self.divergence_mode = d["divergence_mode"]
+        self.unconverged = d["unconverged"]
 
     def __bool__(self):
         return bool(self.found)
@@ -232,6 +244,8 @@ class FlutterPoint:
     def __repr__(self):
         if not self.found:
             return "FlutterPoint(found=False)"
+        if self.kind == "divergence":
+            return f"FlutterPoint(kind='divergence', speed={self.speed:.3f} m/s, mode={self.mode} '{self.mode_name}')"
         return (f"FlutterPoint(speed={self.speed:.3f} m/s, frequency={self.frequency:.4f} Hz, "
                 f"mode={self.mode} '{self.mode_name}', K={self.reduced_frequency:.4f})")
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import windloads
-from conftest import BIN, read_csv, run_tool
+from conftest import BIN, CONFIG, read_csv, run_tool
 
 
 def test_turbulence_equals_the_gust_node_field(tmp_path):
@@ -62,3 +62,32 @@ def test_flutter_of_a_span_equals_windloads_flutter():
     speed, mode = flutter_tool("--span", "akashi_8", "--structure", "akashi_span_modes")
     f = windloads.flutter("akashi_span_modes", span="akashi_8")
     assert f.speed == pytest.approx(speed, abs=1e-6) and f.mode + 1 == mode
+
+
+def test_static_divergence_and_unconverged_points_equal_windloads_flutter(tmp_path):
+    # The wide plate (B = 38 m, C_M' = pi/2) on a soft torsion: static divergence where
+    # I w_a^2 = q B^2 C_M' (Phi_Ma(inf) = 1), before any flutter (tests/unit/test_flutter_search.cpp).
+    plate = (CONFIG / "decks" / "flat_plate.yaml").read_text().replace("width: 1.0", "width: 38.0")
+    (tmp_path / "plate.yaml").write_text(plate)
+    (tmp_path / "soft.yaml").write_text("name: soft torsion\nmass: 20000.0\ninertia: 1.805e6\nheave_frequency: 0.8\n"
+                                        "pitch_frequency: 0.3\nheave_damping: 0.005\npitch_damping: 0.005\n")
+    f = windloads.flutter(tmp_path / "soft.yaml", deck=tmp_path / "plate.yaml")
+    u_div = np.sqrt(2 * 1.805e6 * (2 * np.pi * 0.3) ** 2 / (1.225 * 38.0 ** 2 * np.pi / 2))
+    assert f.found and f.kind == "divergence" and f.speed == pytest.approx(u_div, rel=1e-9)
+    assert f.frequency == 0.0 and f.mode == 1 and f.mode_name.endswith("pitch") and f.divergence_mode == 1
+    out = run_tool([BIN / "windloads-flutter", "--deck", tmp_path / "plate.yaml", "--structure", tmp_path / "soft.yaml",
+                    "--table", 0]).stdout
+    assert "flutter_speed=" not in out and "static divergence: U = " in out
+    assert float(re.search(r"divergence_speed=([0-9.]+)", out).group(1)) == pytest.approx(f.speed, abs=1e-6)
+    assert int(re.search(r"divergence_mode=(\d+)", out).group(1)) == f.mode + 1
+    # The Tsurumi section diverges above its flutter speed, and the search stops at the flutter
+    # speed, below the speeds where its heave branch is overdamped (NaN, not converged).
+    f = windloads.flutter("tsurumi_section", deck="tsurumi")
+    assert f.kind == "flutter" and f.unconverged == [] and f.divergence_speed > f.speed
+    speeds = np.array([250.0, 50.0, 150.0, 50.0])  # any order, repeats allowed: one walk up
+    m = windloads.aeroelastic_modes("tsurumi_section", speeds, deck="tsurumi")
+    assert not m["converged"][0, 0] and np.isnan(m["damping"][0, 0]) and m["converged"][0, 1]
+    assert m["converged"][1:].all()
+    np.testing.assert_array_equal(m["damping"][1], m["damping"][3])
+    alone = windloads.aeroelastic_modes("tsurumi_section", [150.0], deck="tsurumi")
+    np.testing.assert_array_equal(m["damping"][2], alone["damping"][0])

@@ -3,6 +3,9 @@
 #include <pybind11/complex.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
+#include <optional>
+
 #include "common.hpp"
 #include "windloads/fit/indicial_fit.hpp"
 
@@ -32,8 +35,28 @@ DoubleArray derivative_table(const py::handle& value, const char* name, py::ssiz
     return a;
 }
 
+// None: no bound; a number must be > 0 and finite.
+fit::FitBounds bounds_of(const std::optional<double>& max_rate, const std::optional<double>& max_phi0,
+                         const std::optional<double>& max_weight) {
+    fit::FitBounds b;
+    auto take = [](const std::optional<double>& v, const char* name, double& into) {
+        if (!v) return;
+        if (!(std::isfinite(*v) && *v > 0.0)) throw py::value_error(std::string(name) + ": expected a bound > 0 (or None: no bound)");
+        into = *v;
+    };
+    take(max_rate, "max_rate", b.max_rate);
+    take(max_phi0, "max_phi0", b.max_phi0);
+    take(max_weight, "max_weight", b.max_weight);
+    if (b.phi0_bounded() && b.weight_bounded()) {
+        throw py::value_error("max_phi0 and max_weight: give one of them (|a_j| < A bounds |Phi(0)| by 1 + n A)");
+    }
+    return b;
+}
+
 py::dict fit_deck(const py::handle& k_value, const py::handle& H_value, const py::handle& A_value, double lift_slope,
-                  double moment_slope, int terms) {
+                  double moment_slope, int terms, const std::optional<double>& max_rate, const std::optional<double>& max_phi0,
+                  const std::optional<double>& max_weight) {
+    const auto bounds = bounds_of(max_rate, max_phi0, max_weight);
     const auto k = vector_argument(k_value, "k");
     require_finite(k, "k", "reduced frequencies must be finite");
     const auto H = derivative_table(H_value, "H", k.shape(0));
@@ -51,7 +74,7 @@ py::dict fit_deck(const py::handle& k_value, const py::handle& H_value, const py
     fit::DeckFit f;
     {
         py::gil_scoped_release release;
-        f = fit::fit_deck(measured, lift_slope, moment_slope, terms);
+        f = fit::fit_deck(measured, lift_slope, moment_slope, terms, bounds);
     }
     py::dict out;
     out["lift_alpha"] = fit_result(f.lift_alpha);
@@ -61,7 +84,9 @@ py::dict fit_deck(const py::handle& k_value, const py::handle& H_value, const py
     return out;
 }
 
-py::dict fit_one(const py::handle& k_value, const py::handle& T_value, int terms) {
+py::dict fit_one(const py::handle& k_value, const py::handle& T_value, int terms, const std::optional<double>& max_rate,
+                 const std::optional<double>& max_phi0, const std::optional<double>& max_weight) {
+    const auto bounds = bounds_of(max_rate, max_phi0, max_weight);
     const auto k = vector_argument(k_value, "k");
     require_finite(k, "k", "reduced frequencies must be finite");
     const auto T = py::array_t<std::complex<double>, py::array::c_style | py::array::forcecast>::ensure(T_value);
@@ -80,7 +105,7 @@ py::dict fit_one(const py::handle& k_value, const py::handle& T_value, int terms
     fit::FunctionFit f;
     {
         py::gil_scoped_release release;
-        f = terms == 0 ? fit::fit_indicial_function_auto(kv, tv) : fit::fit_indicial_function(kv, tv, terms);
+        f = terms == 0 ? fit::fit_indicial_function_auto(kv, tv, 4, bounds) : fit::fit_indicial_function(kv, tv, terms, bounds);
     }
     return fit_result(f);
 }
@@ -89,8 +114,10 @@ py::dict fit_one(const py::handle& k_value, const py::handle& T_value, int terms
 
 void init_fit(py::module_& m) {
     m.def("_fit_deck", &fit_deck, py::arg("k"), py::arg("H"), py::arg("A"), py::arg("lift_slope"), py::arg("moment_slope"),
-          py::arg("terms") = 0);
-    m.def("_fit_function", &fit_one, py::arg("k"), py::arg("T"), py::arg("terms") = 0);
+          py::arg("terms") = 0, py::arg("max_rate") = py::none(), py::arg("max_phi0") = py::none(),
+          py::arg("max_weight") = py::none());
+    m.def("_fit_function", &fit_one, py::arg("k"), py::arg("T"), py::arg("terms") = 0, py::arg("max_rate") = py::none(),
+          py::arg("max_phi0") = py::none(), py::arg("max_weight") = py::none());
 }
 
 }  // namespace windloads::python

@@ -144,7 +144,8 @@ class SectionModel(_core.SectionModel):
         return out
 
 
-def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope=None, terms=0, *, k=None):
+def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope=None, terms=0, *, k=None,
+                           max_rate=None, max_phi0=None, max_weight=None):
     """Fits a deck's four self-excited indicial functions to flutter derivatives: the
     windloads-fit engine (fit::fit_deck, Levenberg-Marquardt from several starting points).
 
@@ -158,6 +159,11 @@ def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope
     - lift_slope C_L', moment_slope C_M' [1/rad] (non-zero; Akashi -1.192, 0.307).
     - terms: 1..4 exponential terms per function, or 0 to choose per function by Schwarz's
       criterion (windloads-fit --terms auto).
+    - max_rate, max_phi0, max_weight (keyword only; None: no bound): a bounded fit, as
+      windloads-fit --max-rate, --max-phi0, --max-weight: every b_j <= max_rate, |Phi(0)| =
+      |1 - sum a_j| <= max_phi0, every |a_j| <= max_weight (not with max_phi0).  Derivatives
+      measured up to a high K (apparent-mass terms) otherwise give fast lags with a huge Phi(0)
+      (FunctionFit.function.initial_value()); the bound's cost is the larger rms.
 
     Returns a dict {lift_alpha, lift_heave, moment_alpha, moment_heave} of FunctionFit (a, b,
     terms, rms, max_abs, rss, bic, function).  ValueError for bad arrays (naming them) or
@@ -170,18 +176,20 @@ def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope
     if k is None:
         K = _core._vector(K, "K")
         k = K / 2.0  # exact: the C++ engine takes the half-chord k
-    fits = _core._fit_deck(k, H, A, float(lift_slope), float(moment_slope), int(terms))
+    fits = _core._fit_deck(k, H, A, float(lift_slope), float(moment_slope), int(terms), max_rate=max_rate, max_phi0=max_phi0,
+                           max_weight=max_weight)
     return {name: FunctionFit(f) for name, f in fits.items()}
 
 
-def fit_indicial_function(k, T, terms=0):
+def fit_indicial_function(k, T, terms=0, *, max_rate=None, max_phi0=None, max_weight=None):
     """Fits one indicial function Phi(s) = 1 - sum a_j exp(-b_j s) to a complex frequency
     response T at the HALF-CHORD reduced frequencies k = omega B / (2U) (T(k) = 1 - sum a_j i k /
     (b_j + i k), as IndicialFunction.frequency_response and Deck.transfer_functions give it).
 
-    terms: 1..4, or 0 to choose 1..4 by Schwarz's criterion.  Returns a FunctionFit.
+    terms: 1..4, or 0 to choose 1..4 by Schwarz's criterion.  max_rate, max_phi0, max_weight:
+    bounds as in fit_indicial_functions.  Returns a FunctionFit.
     """
-    return FunctionFit(_core._fit_function(k, T, int(terms)))
+    return FunctionFit(_core._fit_function(k, T, int(terms), max_rate=max_rate, max_phi0=max_phi0, max_weight=max_weight))
 
 
 def turbulence(span, wind=None, duration=None, start_time=0.0):

@@ -1,5 +1,6 @@
 #include "windloads/aero/indicial_function.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,16 @@ double IndicialFunction::value(double s) const {
     double phi = 1.0;
     for (int j = 0; j < count_; ++j) phi -= terms_[j].a * std::exp(-terms_[j].b * s);
     return phi;
+}
+
+double IndicialFunction::largest_weight() const {
+    double w = 0.0;
+    for (int j = 0; j < count_; ++j) w = std::max(w, std::abs(terms_[j].a));
+    return w;
+}
+
+bool is_ill_conditioned(const IndicialFunction& f) {
+    return std::abs(f.initial_value()) > kLargeInitialValue || f.largest_weight() > kLargeWeight;
 }
 
 double IndicialFunction::derivative(double s) const {

@@ -15,11 +15,53 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// Parameters x = [a_1..a_n, beta_1..beta_n] with b_j = beta_j^2, so that b_j >= 0 holds without
-// constraints.  Residuals: Re and Im of T(k_m) - target_m, m = 1..M.
+// Parameters x = [u_1..u_n, beta_1..beta_n] and residuals Re, Im of T(k_m) - target_m, m = 1..M.
+//   b_j = beta_j^2 (>= 0 without constraints), or with a rate bound B: b_j = B beta^2/(1 + beta^2)
+//   (in [0, B]).  a_j = u_j, or with a bound P on |Phi(0)|: a_j = u_j for j < n and
+//   a_n = 1 - P tanh(u_n) - sum_{j<n} u_j, so that Phi(0) = 1 - sum a = P tanh(u_n) is in [-P, P];
+//   or with a bound A on every |a_j|: a_j = A tanh(u_j) (then |Phi(0)| < 1 + n A).
+// Without bounds every value is computed as it was before bounds existed (same operations, same
+// order), so unbounded fits are unchanged bit for bit.
+struct Parametrisation {
+    int n;
+    FitBounds bounds;
+
+    double rate(double beta) const {
+        const double b2 = beta * beta;
+        return bounds.rate_bounded() ? bounds.max_rate * b2 / (1.0 + b2) : b2;
+    }
+    double rate_slope(double beta) const {  // db/dbeta
+        if (!bounds.rate_bounded()) return 2.0 * beta;
+        const double d = 1.0 + beta * beta;
+        return 2.0 * bounds.max_rate * beta / (d * d);
+    }
+    double beta_of(double b) const {  // the inverse, for a starting point (b < B)
+        return bounds.rate_bounded() ? std::sqrt(b / (bounds.max_rate - b)) : std::sqrt(b);
+    }
+    double weight(const Eigen::VectorXd& x, int j) const {
+        if (bounds.weight_bounded()) return bounds.max_weight * std::tanh(x[j]);
+        if (!bounds.phi0_bounded() || j < n - 1) return x[j];
+        double a = 1.0 - bounds.max_phi0 * std::tanh(x[n - 1]);
+        for (int i = 0; i < n - 1; ++i) a -= x[i];
+        return a;
+    }
+    // d a_j / d u_i
+    double weight_slope(const Eigen::VectorXd& x, int j, int i) const {
+        if (bounds.weight_bounded()) {
+            if (i != j) return 0.0;
+            const double t = std::tanh(x[j]);
+            return bounds.max_weight * (1.0 - t * t);
+        }
+        if (!bounds.phi0_bounded() || j < n - 1) return i == j ? 1.0 : 0.0;
+        if (i < n - 1) return -1.0;
+        const double t = std::tanh(x[n - 1]);
+        return -bounds.max_phi0 * (1.0 - t * t);
+    }
+};
+
 struct ResponseResidual : Eigen::DenseFunctor<double> {
-    ResponseResidual(const std::vector<double>& k, const std::vector<Complex>& target, int terms)
-        : Eigen::DenseFunctor<double>(2 * terms, 2 * static_cast<int>(k.size())), k_(k), target_(target), n_(terms) {}
+    ResponseResidual(const std::vector<double>& k, const std::vector<Complex>& target, const Parametrisation& p)
+        : Eigen::DenseFunctor<double>(2 * p.n, 2 * static_cast<int>(k.size())), k_(k), target_(target), p_(p), n_(p.n) {}
 
     int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) const {
         for (std::size_t m = 0; m < k_.size(); ++m) {
@@ -29,18 +71,26 @@ struct ResponseResidual : Eigen::DenseFunctor<double> {
         }
         return 0;
     }
-    // dT/da_j = -ik/(b_j + ik),  dT/dbeta_j = 2 beta_j a_j ik/(b_j + ik)^2
+    // dT/da_j = -ik/(b_j + ik),  dT/db_j = a_j ik/(b_j + ik)^2, times the change of variables.
     int df(const Eigen::VectorXd& x, Eigen::MatrixXd& J) const {
         for (std::size_t m = 0; m < k_.size(); ++m) {
             const Complex ik(0.0, k_[m]);
+            const auto row = static_cast<Eigen::Index>(2 * m);
+            for (int i = 0; i < n_; ++i) {
+                J(row, i) = 0.0;
+                J(row + 1, i) = 0.0;
+            }
             for (int j = 0; j < n_; ++j) {
-                const double a = x[j], beta = x[n_ + j];
-                const Complex d = beta * beta + ik;
+                const double a = p_.weight(x, j), beta = x[n_ + j];
+                const Complex d = p_.rate(beta) + ik;
                 const Complex da = -ik / d;
-                const Complex dbeta = 2.0 * beta * a * ik / (d * d);
-                const auto row = static_cast<Eigen::Index>(2 * m);
-                J(row, j) = da.real();
-                J(row + 1, j) = da.imag();
+                const Complex dbeta = p_.rate_slope(beta) * a * ik / (d * d);
+                for (int i = 0; i < n_; ++i) {
+                    const double s = p_.weight_slope(x, j, i);
+                    if (s == 0.0) continue;
+                    J(row, i) += s == 1.0 ? da.real() : s * da.real();
+                    J(row + 1, i) += s == 1.0 ? da.imag() : s * da.imag();
+                }
                 J(row, n_ + j) = dbeta.real();
                 J(row + 1, n_ + j) = dbeta.imag();
             }
@@ -50,12 +100,13 @@ struct ResponseResidual : Eigen::DenseFunctor<double> {
     Complex model(const Eigen::VectorXd& x, double k) const {
         const Complex ik(0.0, k);
         Complex t = 1.0;
-        for (int j = 0; j < n_; ++j) t -= x[j] * ik / (x[n_ + j] * x[n_ + j] + ik);
+        for (int j = 0; j < n_; ++j) t -= p_.weight(x, j) * ik / (p_.rate(x[n_ + j]) + ik);
         return t;
     }
 
     const std::vector<double>& k_;
     const std::vector<Complex>& target_;
+    const Parametrisation& p_;
     int n_;
 };
 
@@ -78,6 +129,33 @@ Eigen::VectorXd linear_weights(const std::vector<double>& k, const std::vector<C
         }
     }
     return A.colPivHouseholderQr().solve(y);
+}
+
+// The same with sum a_j = total (a_n = total - sum_{j<n} a_j): a start inside a bound on Phi(0).
+Eigen::VectorXd constrained_weights(const std::vector<double>& k, const std::vector<Complex>& target,
+                                    const std::vector<double>& b, double total) {
+    const auto M = static_cast<Eigen::Index>(k.size());
+    const auto n = static_cast<Eigen::Index>(b.size());
+    Eigen::VectorXd a(n);
+    a[n - 1] = total;
+    if (n == 1) return a;
+    Eigen::MatrixXd A(2 * M, n - 1);
+    Eigen::VectorXd y(2 * M);
+    for (Eigen::Index m = 0; m < M; ++m) {
+        const Complex ik(0.0, k[static_cast<std::size_t>(m)]);
+        const Complex last = ik / (b[static_cast<std::size_t>(n - 1)] + ik);
+        const Complex rhs = 1.0 - target[static_cast<std::size_t>(m)] - total * last;
+        y[2 * m] = rhs.real();
+        y[2 * m + 1] = rhs.imag();
+        for (Eigen::Index j = 0; j + 1 < n; ++j) {
+            const Complex basis = ik / (b[static_cast<std::size_t>(j)] + ik) - last;
+            A(2 * m, j) = basis.real();
+            A(2 * m + 1, j) = basis.imag();
+        }
+    }
+    a.head(n - 1) = A.colPivHouseholderQr().solve(y);
+    a[n - 1] = total - a.head(n - 1).sum();
+    return a;
 }
 
 // Every n-subset of the candidate decay rates, as starting points.
@@ -131,21 +209,52 @@ FunctionFit summarise(const std::vector<double>& k, const std::vector<Complex>& 
 
 }  // namespace
 
-FunctionFit fit_indicial_function(const std::vector<double>& k, const std::vector<Complex>& target, int terms) {
+FunctionFit fit_indicial_function(const std::vector<double>& k, const std::vector<Complex>& target, int terms,
+                                  const FitBounds& bounds) {
     check_inputs(k, target, terms);
-    // Decay rates from "no memory" to faster than any k measured, log-spaced.
-    const std::vector<double> candidates{0.0, 0.01, 0.04, 0.15, 0.5, 1.5, 5.0, 15.0};
+    if (!(bounds.max_rate > 0.0) || !(bounds.max_phi0 > 0.0) || !(bounds.max_weight > 0.0)) {
+        throw std::invalid_argument("fit bounds must be > 0 (the largest decay rate b, |Phi(0)|, |a_j|)");
+    }
+    if (bounds.phi0_bounded() && bounds.weight_bounded()) {
+        throw std::invalid_argument("a bound on |Phi(0)| and one on every |a_j| cannot be combined (|a_j| < A bounds |Phi(0)| "
+                                    "by 1 + n A already): give one of them");
+    }
+    // Decay rates from "no memory" to faster than any k measured, log-spaced; under a rate bound
+    // the ones below 0.8 of it and 0.8 of it (and slower ones, down to as many as the terms).
+    std::vector<double> candidates{0.0, 0.01, 0.04, 0.15, 0.5, 1.5, 5.0, 15.0};
+    if (bounds.rate_bounded()) {
+        const double top = 0.8 * bounds.max_rate;
+        candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](double b) { return b >= top; }), candidates.end());
+        candidates.push_back(top);
+        for (double b = 0.3 * top; static_cast<int>(candidates.size()) < terms; b *= 0.3) candidates.push_back(b);
+        std::sort(candidates.begin(), candidates.end());
+    }
     std::vector<std::vector<double>> starts;
     std::vector<double> current;
     subsets(candidates, terms, 0, current, starts);
 
-    ResponseResidual residual(k, target, terms);
+    const Parametrisation par{terms, bounds};
+    ResponseResidual residual(k, target, par);
     double best = std::numeric_limits<double>::infinity();
     Eigen::VectorXd best_x;
     for (const auto& b : starts) {
         Eigen::VectorXd x(2 * terms);
         x.head(terms) = linear_weights(k, target, b);
-        for (int j = 0; j < terms; ++j) x[terms + j] = std::sqrt(b[static_cast<std::size_t>(j)]);
+        if (bounds.weight_bounded()) {  // a_j = A tanh(u_j): start inside the bound, at most 0.9 of it
+            for (int j = 0; j < terms; ++j) {
+                x[j] = std::atanh(std::clamp(x[j] / bounds.max_weight, -0.9, 0.9));
+            }
+        } else if (bounds.phi0_bounded()) {
+            // u_n carries Phi(0) = P tanh(u_n): start inside the bound, at most 0.9 of it.
+            const double P = bounds.max_phi0;
+            double phi0 = 1.0 - x.head(terms).sum();
+            if (!(std::abs(phi0) < 0.9 * P)) {
+                phi0 = std::copysign(0.9 * P, phi0);
+                x.head(terms) = constrained_weights(k, target, b, 1.0 - phi0);
+            }
+            x[terms - 1] = std::atanh(phi0 / P);
+        }
+        for (int j = 0; j < terms; ++j) x[terms + j] = par.beta_of(b[static_cast<std::size_t>(j)]);
         Eigen::LevenbergMarquardt<ResponseResidual> lm(residual);
         lm.setMaxfev(200 * (terms + 1));
         lm.setXtol(1e-14);
@@ -161,17 +270,18 @@ FunctionFit fit_indicial_function(const std::vector<double>& k, const std::vecto
     }
     if (best_x.size() == 0) throw std::runtime_error("the fit did not converge from any starting point");
     std::vector<aero::ExponentialTerm> result;
-    for (int j = 0; j < terms; ++j) result.push_back({best_x[j], best_x[terms + j] * best_x[terms + j]});
+    for (int j = 0; j < terms; ++j) result.push_back({par.weight(best_x, j), par.rate(best_x[terms + j])});
     std::sort(result.begin(), result.end(), [](const auto& l, const auto& r) { return l.b < r.b; });
     return summarise(k, target, aero::IndicialFunction(result), terms);
 }
 
-FunctionFit fit_indicial_function_auto(const std::vector<double>& k, const std::vector<Complex>& target, int max_terms) {
+FunctionFit fit_indicial_function_auto(const std::vector<double>& k, const std::vector<Complex>& target, int max_terms,
+                                       const FitBounds& bounds) {
     FunctionFit best;
     bool have = false;
     for (int n = 1; n <= std::min(max_terms, aero::kMaxExponentialTerms); ++n) {
         if (k.size() < static_cast<std::size_t>(n) + 1 || 2 * k.size() <= static_cast<std::size_t>(2 * n + 1)) break;
-        auto fit = fit_indicial_function(k, target, n);
+        auto fit = fit_indicial_function(k, target, n, bounds);
         if (!have || fit.bic < best.bic) {
             best = fit;
             have = true;
@@ -181,7 +291,8 @@ FunctionFit fit_indicial_function_auto(const std::vector<double>& k, const std::
     return best;
 }
 
-DeckFit fit_deck(const std::vector<aero::FlutterDerivatives>& measured, double lift_slope, double moment_slope, int terms) {
+DeckFit fit_deck(const std::vector<aero::FlutterDerivatives>& measured, double lift_slope, double moment_slope, int terms,
+                 const FitBounds& bounds) {
     std::vector<double> k;
     std::vector<Complex> la, lh, ma, mh;
     for (const auto& fd : measured) {
@@ -193,7 +304,7 @@ DeckFit fit_deck(const std::vector<aero::FlutterDerivatives>& measured, double l
         mh.push_back(t.moment_heave);
     }
     auto one = [&](const std::vector<Complex>& target) {
-        return terms == 0 ? fit_indicial_function_auto(k, target) : fit_indicial_function(k, target, terms);
+        return terms == 0 ? fit_indicial_function_auto(k, target, 4, bounds) : fit_indicial_function(k, target, terms, bounds);
     };
     return {one(la), one(lh), one(ma), one(mh)};
 }

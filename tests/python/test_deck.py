@@ -94,6 +94,36 @@ def test_fit_equals_windloads_fit_on_noisy_derivatives(tmp_path):
         windloads.fit_indicial_functions(K, H, A, deck.lift_slope, deck.moment_slope, k=K / 2)
 
 
+def test_bounded_fit_keywords_equal_windloads_fit_bounds(tmp_path):
+    """max_rate / max_weight are windloads-fit's --max-rate / --max-weight (issue 14): the same
+    functions as its fragment, the bounds held, and the bound costs fit error."""
+    plate = CONFIG / "flutter" / "flat_plate_theodorsen.csv"
+    rows = np.array([[float(c) for c in line.split(",")] for line in plate.read_text().splitlines() if line[:1].isdigit()])
+    K, H, A = rows[:, 0], rows[:, 1:5], rows[:, 5:9]
+    slopes = (-2 * np.pi, np.pi / 2)
+    for option, keyword in (("--max-rate", {"max_rate": 20.0}), ("--max-weight", {"max_weight": 30.0})):
+        fragment = tmp_path / "fit.yaml"
+        run_tool([BIN / "windloads-fit", "--derivatives", plate, "--width", 38, "--lift-slope", repr(slopes[0]),
+                  "--moment-slope", repr(slopes[1]), "--terms", 2, option, list(keyword.values())[0], "--out", fragment])
+        cli = windloads.Deck.from_yaml(fragment.read_text() + "static_coefficients: {polynomial: {drag: [0], lift: [0], moment: [0]},"
+                                       " valid_range_deg: [-6, 6]}\n", "fit.yaml").functions
+        fits = windloads.fit_indicial_functions(K, H, A, *slopes, 2, **keyword)
+        free = windloads.fit_indicial_functions(K, H, A, *slopes, 2)
+        for name in FUNCTIONS:
+            np.testing.assert_allclose(fits[name].a, cli[name].a, rtol=1e-9, atol=1e-12)
+            np.testing.assert_allclose(fits[name].b, cli[name].b, rtol=1e-9, atol=1e-12)
+            assert np.all(fits[name].b <= keyword.get("max_rate", np.inf))
+            assert np.all(np.abs(fits[name].a) <= keyword.get("max_weight", np.inf))
+            assert fits[name].rms >= free[name].rms * (1 - 1e-9)
+    one = windloads.fit_indicial_function(K / 2, windloads.Deck.load("tsurumi").functions["lift_alpha"].frequency_response(K / 2),
+                                          terms=3, max_phi0=2.0)
+    assert abs(one.function.initial_value()) <= 2.0 + 1e-12  # Tsurumi's own Phi_La(0) = 2.418
+    with pytest.raises(ValueError, match="max_weight: expected a bound > 0"):
+        windloads.fit_indicial_functions(K, H, A, *slopes, 2, max_weight=0.0)
+    with pytest.raises(ValueError, match="give one of them"):
+        windloads.fit_indicial_functions(K, H, A, *slopes, 2, max_weight=10.0, max_phi0=5.0)
+
+
 def test_fit_of_one_function_recovers_it():
     phi = windloads.Deck.load("tsurumi").functions["lift_alpha"]
     k = np.geomspace(0.05, 2.0, 16)

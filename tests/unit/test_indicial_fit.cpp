@@ -1,10 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
 #include "windloads/aero/thin_airfoil.hpp"
 #include "windloads/fit/indicial_fit.hpp"
+#include "config/flutter_csv.hpp"
 #include "test_support.hpp"
 
 using namespace windloads;
@@ -29,6 +31,27 @@ double max_difference(const aero::IndicialFunction& a, const aero::IndicialFunct
     double worst = 0.0;
     for (double k : log_spaced(lo, hi, 400)) worst = std::max(worst, std::abs(a.frequency_response(k) - b.frequency_response(k)));
     return worst;
+}
+
+// Theodorsen's thin flat plate about mid-chord with its apparent-mass (non-circulatory) terms, in
+// this model's form (MODEL.md: lift and h down, alpha nose-up, C_L' = -2 pi, C_M' = pi/2):
+//   T_La = C (1 + ik/2) + ik/2,  T_Lh = C + ik/2,  T_Ma = C (1 + ik/2) - ik/2 + k^2/8,  T_Mh = C.
+// Written out from Theodorsen's lift and moment (a = 0); the ik and k^2 terms grow without bound.
+aero::SelfExcitedResponses plate_with_apparent_mass(double k) {
+    const std::complex<double> c = aero::theodorsen(k), ik(0.0, k);
+    return {c * (1.0 + ik / 2.0) + ik / 2.0, c + ik / 2.0, c * (1.0 + ik / 2.0) - ik / 2.0 + k * k / 8.0, c};
+}
+
+std::vector<aero::FlutterDerivatives> plate_derivatives(double K_max) {
+    std::vector<aero::FlutterDerivatives> fds;
+    for (double K : log_spaced(0.1, K_max, 24)) {
+        fds.push_back(aero::flutter_derivatives(plate_with_apparent_mass(K / 2.0), -2.0 * kPi, kPi / 2.0, K / 2.0));
+    }
+    return fds;
+}
+
+std::array<const fit::FunctionFit*, 4> functions(const fit::DeckFit& f) {
+    return {&f.lift_alpha, &f.lift_heave, &f.moment_alpha, &f.moment_heave};
 }
 
 void expect_round_trip(const std::string& name) {
@@ -143,4 +166,102 @@ TEST(IndicialFit, RejectsTooFewFrequenciesAndBadValues) {
     EXPECT_NO_THROW(fit::fit_indicial_function({0.1, 0.2, 0.3}, t, 2));
     EXPECT_THROW(fit::fit_indicial_function({0.1, -0.2, 0.3}, t, 1), std::invalid_argument);
     EXPECT_THROW(fit::fit_indicial_function({0.1, 0.2, 0.3}, {{1, 0}, {std::nan(""), 0}, {1, 0}}, 1), std::invalid_argument);
+}
+
+// Issue 14: derivatives measured up to a high K, where apparent-mass terms show, have no bounded
+// sum of exponentials to match them; the unbounded fit makes fast lags stand in for them.
+TEST(IndicialFit, ApparentMassUpToHighKGivesFastLagsUnbounded) {
+    const auto fit = fit::fit_deck(plate_derivatives(8.0), -2.0 * kPi, kPi / 2.0, 4);
+    double worst_phi0 = 0.0, fastest = 0.0;
+    for (const auto* f : functions(fit)) {
+        worst_phi0 = std::max(worst_phi0, std::abs(f->function.initial_value()));
+        for (int j = 0; j < f->function.term_count(); ++j) fastest = std::max(fastest, f->function.term(j).b);
+    }
+    EXPECT_GT(worst_phi0, 1e4);
+    EXPECT_GT(fastest, 1e4);  // against k <= 4 measured
+    EXPECT_TRUE(aero::is_ill_conditioned(fit.moment_alpha.function));
+    EXPECT_FALSE(aero::is_ill_conditioned(fit.moment_heave.function));  // T_Mh = C(k): no apparent mass, no fast lag
+}
+
+TEST(IndicialFit, EveryBoundHoldsAndCostsFitError) {
+    const auto fds = plate_derivatives(8.0);
+    const auto unbounded = fit::fit_deck(fds, -2.0 * kPi, kPi / 2.0, 4);
+    fit::FitBounds rate, phi0, weight;
+    rate.max_rate = 20.0;
+    phi0.max_phi0 = 5.0;
+    weight.max_weight = 30.0;
+    for (const auto& bounds : {rate, phi0, weight}) {
+        const auto fit = fit::fit_deck(fds, -2.0 * kPi, kPi / 2.0, 4, bounds);
+        const auto free = functions(unbounded);
+        const auto bound = functions(fit);
+        for (std::size_t i = 0; i < 4; ++i) {
+            const auto& f = bound[i]->function;
+            // The change of variables reaches a bound only where tanh or beta^2/(1 + beta^2)
+            // rounds to 1; Phi(0) = 1 - sum a carries the rounding of the sum.
+            double sum = 0.0;
+            for (int j = 0; j < f.term_count(); ++j) sum += std::abs(f.term(j).a);
+            EXPECT_LE(std::abs(f.initial_value()), bounds.max_phi0 + 1e-13 * (1.0 + sum));
+            EXPECT_LE(f.largest_weight(), bounds.max_weight);
+            for (int j = 0; j < f.term_count(); ++j) EXPECT_LE(f.term(j).b, bounds.max_rate);
+            // What windloads-fit prints as the bound's cost: never a gain over the free fit.
+            EXPECT_GE(bound[i]->rms, free[i]->rms * (1.0 - 1e-9)) << i;
+        }
+        // The bounded functions pay where the apparent-mass terms grow (moment_alpha's k^2/8).
+        EXPECT_GT(fit.moment_alpha.rms, 3.0 * unbounded.moment_alpha.rms);
+        // A weight bound keeps the deck well-conditioned as deck loading judges it; a rate or
+        // Phi(0) bound alone need not (two large opposite a_j with nearly equal b_j).
+        if (bounds.weight_bounded()) {
+            for (const auto* f : bound) EXPECT_FALSE(aero::is_ill_conditioned(f->function));
+        }
+    }
+}
+
+TEST(IndicialFit, InactiveBoundsChangeNothing) {
+    // Tsurumi's rates are below 2 and its weights below 3.1: bounds of 50 do not bind, and the
+    // bounded fit recovers the deck as the unbounded one does.
+    const auto deck = test_support::shipped_deck("tsurumi");
+    const auto fds = derivatives_of(deck, log_spaced(0.1, 2.0, 15));
+    fit::FitBounds bounds;
+    bounds.max_rate = 50.0;
+    bounds.max_weight = 50.0;
+    const auto fit = fit::fit_deck(fds, deck.lift_slope, deck.moment_slope, 3, bounds);
+    EXPECT_LE(max_difference(fit.lift_alpha.function, deck.lift_alpha, 0.1, 2.0), 1e-6);
+    fit::FitBounds phi0;
+    phi0.max_phi0 = 50.0;
+    const auto fit_phi0 = fit::fit_deck(fds, deck.lift_slope, deck.moment_slope, 3, phi0);
+    EXPECT_LE(max_difference(fit_phi0.lift_alpha.function, deck.lift_alpha, 0.1, 2.0), 1e-6);
+}
+
+TEST(IndicialFit, RejectsBoundsThatAreNotPositiveOrCombinePhi0AndWeight) {
+    const auto k = log_spaced(0.1, 2.0, 8);
+    std::vector<std::complex<double>> t;
+    for (double x : k) t.push_back(aero::theodorsen(x));
+    fit::FitBounds zero;
+    zero.max_rate = 0.0;
+    EXPECT_THROW(fit::fit_indicial_function(k, t, 2, zero), std::invalid_argument);
+    fit::FitBounds nan;
+    nan.max_phi0 = std::nan("");
+    EXPECT_THROW(fit::fit_indicial_function(k, t, 2, nan), std::invalid_argument);
+    fit::FitBounds both;
+    both.max_phi0 = 5.0;
+    both.max_weight = 5.0;
+    EXPECT_THROW(fit::fit_indicial_function(k, t, 2, both), std::invalid_argument);
+}
+
+// The shipped example of derivatives measured up to a high K (config/flutter/flat_plate_theodorsen.csv,
+// written with scipy's Hankel functions) is Theodorsen's plate with apparent mass as computed here
+// with std::cyl_bessel_j and std::cyl_neumann.
+TEST(IndicialFit, ShippedFlatPlateDerivativesAreTheodorsensWithApparentMass) {
+    const auto shipped = config::load_flutter_csv(WINDLOADS_CONFIG_DIR "/flutter/flat_plate_theodorsen.csv");
+    ASSERT_EQ(shipped.size(), 24u);
+    EXPECT_NEAR(2.0 * shipped.front().reduced_frequency, 0.1, 1e-15);
+    EXPECT_NEAR(2.0 * shipped.back().reduced_frequency, 8.0, 1e-13);
+    for (const auto& fd : shipped) {
+        const auto mine = aero::flutter_derivatives(plate_with_apparent_mass(fd.reduced_frequency), -2.0 * kPi, kPi / 2.0,
+                                                    fd.reduced_frequency);
+        for (std::size_t i = 0; i < 4; ++i) {
+            EXPECT_NEAR(fd.H[i], mine.H[i], 1e-10 * (1.0 + std::abs(mine.H[i]))) << "K " << 2 * fd.reduced_frequency << " H" << i + 1;
+            EXPECT_NEAR(fd.A[i], mine.A[i], 1e-10 * (1.0 + std::abs(mine.A[i]))) << "K " << 2 * fd.reduced_frequency << " A" << i + 1;
+        }
+    }
 }

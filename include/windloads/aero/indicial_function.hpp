@@ -32,6 +32,7 @@ public:
     double value(double s) const;        // Phi(s)
     double derivative(double s) const;   // Phi'(s) = sum a_j b_j exp(-b_j s)
     double initial_value() const;        // Phi(0) = 1 - sum a_j
+    double largest_weight() const;       // max_j |a_j|
     // Response to x = exp(i k s):  T(k) = 1 - sum_j a_j i k / (b_j + i k)   (MODEL.md)
     std::complex<double> frequency_response(double reduced_frequency) const;
 
@@ -39,5 +40,16 @@ private:
     std::array<ExponentialTerm, kMaxExponentialTerms> terms_{};
     int count_ = 0;
 };
+
+// Conditioning.  |Phi(0)| is the instantaneous response to an input step relative to the steady
+// one, |a_j| the weight of one lag.  The shipped decks reach |Phi(0)| = 13.0 and |a_j| = 11.652
+// (Akashi's Phi_Lh); fits that let fast lags stand for apparent-mass terms reach 1e5 to 1e9 (a
+// flat plate's derivatives up to K = 8: a = 4.0e8, Phi(0) = -3.4e8), and a run that starts from
+// rest multiplies its initial displacement by them.  100 flags those and none of the shipped
+// decks: a factor of 7.7 above the largest shipped value, three orders of magnitude below the
+// smallest pathological one seen.  Deck loading warns beyond these; windloads-fit reports them.
+constexpr double kLargeInitialValue = 100.0;  // |Phi(0)|
+constexpr double kLargeWeight = 100.0;        // max |a_j|
+bool is_ill_conditioned(const IndicialFunction& f);
 
 }  // namespace windloads::aero

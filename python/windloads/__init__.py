@@ -23,7 +23,8 @@ u, w [m/s]; loads per unit span: drag, lift [N/m], moment [N m/m]; nodal loads [
 Contents: Deck, IndicialFunction, SectionModel (step, trial, run, state, restore), Loads,
 Span, fit_indicial_functions, fit_indicial_function, turbulence, flutter, aeroelastic_modes,
 Client (a structural solver's side of a span over DDS), status (the status bits), and the
-exceptions ConfigError (a ValueError) and ClientTimeout (a TimeoutError).  The guide is
+exceptions ConfigError (a ValueError) and ClientTimeout (a TimeoutError), and the warning
+ConfigWarning (an ill-conditioned deck, through Python's warnings).  The guide is
 docs/guide/python.md.
 """
 
@@ -31,7 +32,7 @@ import numpy as np
 
 from . import _core
 from . import _results
-from ._errors import ClientTimeout, ConfigError
+from ._errors import ClientTimeout, ConfigError, ConfigWarning
 from ._results import FlutterPoint, FunctionFit, LoadVector, Loads, Turbulence
 
 __version__ = _core.__version__
@@ -234,5 +235,5 @@ def aeroelastic_modes(structure, speeds, deck=None, span=None, air_density=None)
 __all__ = [
     "Deck", "IndicialFunction", "SectionModel", "SectionState", "Loads", "LoadVector", "Span", "SpanSection",
     "fit_indicial_functions", "fit_indicial_function", "FunctionFit", "turbulence", "Turbulence", "flutter",
-    "aeroelastic_modes", "FlutterPoint", "Client", "status", "ConfigError", "ClientTimeout",
+    "aeroelastic_modes", "FlutterPoint", "Client", "status", "ConfigError", "ConfigWarning", "ClientTimeout",
 ]

@@ -26,6 +26,19 @@ class ClientTimeout(TimeoutError):
         return self.args[0] if self.args else ""
 
 
+class ConfigWarning(UserWarning):
+    """A config that loads but is likely to give nonsense, given through Python's ``warnings``.
+
+    The message is the C++ config reader's, ``FILE:LINE: key: problem``: today a deck whose
+    indicial function is ill-conditioned, ``indicial_functions.moment_alpha: ill-conditioned:
+    Phi(0) = 1 - sum a_j = -3.397e+08, largest |a_j| = 4.011e+08 (beyond 100)`` (fast lags
+    from a fit to derivatives with apparent-mass terms; a run that starts from rest multiplies
+    its first input by Phi(0)), followed by one message saying what to do.  Once per deck load;
+    ``warnings.simplefilter("error", windloads.ConfigWarning)`` makes it an exception.
+    """
+
+
 # Shown as windloads.ConfigError in tracebacks, where users catch them.
 ConfigError.__module__ = "windloads"
+ConfigWarning.__module__ = "windloads"
 ClientTimeout.__module__ = "windloads"

@@ -1,10 +1,13 @@
 #include "windloads/config/deck_loader.hpp"
 
 #include "config/yaml_reader.hpp"
+#include "windloads/config/config_warning.hpp"
 #include "windloads/config/search_path.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <vector>
 
 namespace windloads::config {
 
@@ -32,6 +35,26 @@ aero::IndicialFunction read_function(MapReader& functions, const std::string& ke
     }
     return aero::IndicialFunction(terms);
 }
+
+std::string number_text(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", x);
+    return text;
+}
+
+// An ill-conditioned function loads, with a warning naming it and its values (the thresholds and
+// why: aero::is_ill_conditioned).
+void check_conditioning(const aero::IndicialFunction& f, MapReader& functions, const std::string& key,
+                        std::vector<std::string>& warnings) {
+    if (!aero::is_ill_conditioned(f)) return;
+    warnings.push_back(functions.where(functions.optional(key), key) + ": ill-conditioned: Phi(0) = 1 - sum a_j = " +
+                       number_text(f.initial_value()) + ", largest |a_j| = " + number_text(f.largest_weight()) + " (beyond " +
+                       number_text(aero::kLargeInitialValue) + ")");
+}
+
+// MODEL.md: a Küssner-type function starts from 0, psi(0) = 1 - sum a_j = 0; sums of decimal
+// coefficients are exact to far better than the tolerance, an offset below it is immaterial.
+constexpr double kGustInitialValueTolerance = 1e-6;
 
 aero::StaticCoefficients read_static(MapReader s) {
     s.optional("assumption");  // free text: what the numbers rest on
@@ -94,6 +117,7 @@ aero::StaticCoefficients read_static(MapReader s) {
 
 aero::DeckAerodynamics read_deck(const YAML::Node& root, const std::string& file) {
     MapReader r(root, file, "");
+    std::vector<std::string> warnings;  // given once every error check has passed
     aero::DeckAerodynamics deck;
     deck.name = r.text("name");
     r.optional("source");  // free text: where the numbers come from
@@ -114,10 +138,45 @@ aero::DeckAerodynamics read_deck(const YAML::Node& root, const std::string& file
         MapReader g = r.map("gust_functions");
         deck.lift_gust = read_function(g, "lift_gust");
         deck.moment_gust = read_function(g, "moment_gust");
+        const YAML::Node offset = g.optional("allow_offset");
+        bool allow_offset = false;
+        if (offset) {
+            try {
+                allow_offset = offset.as<bool>();
+            } catch (const YAML::Exception&) {
+                g.fail(offset, "allow_offset", "expected true or false");
+            }
+        }
         g.finish();
+        for (const auto& [key, psi] : {std::pair<const char*, const aero::IndicialFunction*>{"lift_gust", &*deck.lift_gust},
+                                       {"moment_gust", &*deck.moment_gust}}) {
+            const double psi0 = psi->initial_value();
+            if (!allow_offset && std::abs(psi0) > kGustInitialValueTolerance) {
+                g.fail(g.optional(key), key,
+                       "psi(0) = 1 - sum a_j = " + number_text(psi0) +
+                           ", but a Küssner-type gust function starts from 0 (MODEL.md: psi(0) = 0, i.e. sum a_j = 1 "
+                           "within 1e-6); set 'allow_offset: true' in gust_functions if the offset is meant");
+            }
+        }
+        check_conditioning(*deck.lift_gust, g, "lift_gust", warnings);
+        check_conditioning(*deck.moment_gust, g, "moment_gust", warnings);
     }
     deck.static_coefficients = read_static(r.map("static_coefficients"));
     r.finish();
+    std::vector<std::string> self_excited;
+    check_conditioning(deck.lift_alpha, f, "lift_alpha", self_excited);
+    check_conditioning(deck.lift_heave, f, "lift_heave", self_excited);
+    check_conditioning(deck.moment_alpha, f, "moment_alpha", self_excited);
+    check_conditioning(deck.moment_heave, f, "moment_heave", self_excited);
+    warnings.insert(warnings.begin(), self_excited.begin(), self_excited.end());
+    if (!warnings.empty()) {
+        warnings.push_back(file + ": " + std::to_string(warnings.size()) +
+                           " ill-conditioned indicial function(s) (fast lags standing in for derivative terms?): a run "
+                           "that starts from rest multiplies its first input by Phi(0).  Start from the steady history "
+                           "(windloads-solver does for a displaced structure; a span's model: {initial_history: steady}), "
+                           "or refit with windloads-fit --max-weight, --max-rate or --max-phi0");
+    }
+    for (const auto& w : warnings) warn(w);
     return deck;
 }
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -45,7 +46,10 @@ std::string resolve(MapReader& m, const YAML::Node& value, const std::string& ke
     }
 }
 
-SectionConfig read_section(const YAML::Node& node, const std::string& file, std::size_t index) {
+// Decks by resolved file: a deck shared by many sections is read (and warns) once per span load.
+using DeckCache = std::map<std::string, aero::DeckAerodynamics>;
+
+SectionConfig read_section(const YAML::Node& node, const std::string& file, std::size_t index, DeckCache& decks) {
     MapReader m(node, file, "sections[" + std::to_string(index) + "]");
     SectionConfig s;
     const YAML::Node id = m.required("id");
@@ -56,11 +60,15 @@ SectionConfig read_section(const YAML::Node& node, const std::string& file, std:
     const YAML::Node deck = m.required("deck");
     if (!deck.IsScalar()) m.fail(deck, "deck", "expected a deck name or file");
     s.deck_file = resolve(m, deck, "deck", ConfigKind::deck);
-    try {
-        s.deck = load_deck_file(s.deck_file);
-    } catch (const ConfigError& e) {
-        m.fail(deck, "deck", e.what());
+    auto cached = decks.find(s.deck_file);
+    if (cached == decks.end()) {
+        try {
+            cached = decks.emplace(s.deck_file, load_deck_file(s.deck_file)).first;
+        } catch (const ConfigError& e) {
+            m.fail(deck, "deck", e.what());
+        }
     }
+    s.deck = cached->second;
     s.influence_length = m.positive("influence_length");
     s.mean_wind_speed = m.positive("mean_wind_speed");
     s.static_angle = optional_number(m, "static_angle_deg", 0.0) * kDegree;
@@ -156,8 +164,9 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
     const YAML::Node sections = r.required("sections");
     if (!sections.IsSequence() || sections.size() == 0) r.fail(sections, "sections", "expected a list of sections");
     std::set<int> ids;
+    DeckCache decks;
     for (std::size_t i = 0; i < sections.size(); ++i) {
-        span.sections.push_back(read_section(sections[i], path, i));
+        span.sections.push_back(read_section(sections[i], path, i, decks));
         if (!ids.insert(span.sections.back().id).second) {
             r.fail(sections[i], "sections[" + std::to_string(i) + "].id",
                    "section id " + std::to_string(span.sections.back().id) + " appears twice");

@@ -37,11 +37,16 @@ MapReader::MapReader(const YAML::Node& node, std::string file, std::string path)
     if (!node_.IsMap()) fail(node_, "", "expected a mapping of keys");
 }
 
-void MapReader::fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
+std::string MapReader::where(const YAML::Node& at, const std::string& key) const {
     YAML::Mark mark = at.IsDefined() ? at.Mark() : node_.Mark();
     if (mark.line < 0) mark = node_.Mark();  // a node built in code has no position: use the map's
     const std::string name = key.empty() ? path_ : key_path(key);
-    throw ConfigError(location(file_, mark) + ": " + (name.empty() ? "" : name + ": ") + problem);
+    return location(file_, mark) + (name.empty() ? "" : ": " + name);
+}
+
+void MapReader::fail(const YAML::Node& at, const std::string& key, const std::string& problem) const {
+    const std::string w = where(at, key);
+    throw ConfigError(w + ": " + problem);
 }
 
 bool MapReader::has(const std::string& key) const { return static_cast<bool>(node_[key]); }

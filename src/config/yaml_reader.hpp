@@ -27,6 +27,8 @@ public:
     void finish() const;
 
     [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& problem) const;
+    // "FILE:LINE: key" of a node, as fail() names it (for a warning).
+    std::string where(const YAML::Node& at, const std::string& key) const;
     std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
     const std::string& file() const { return file_; }
 

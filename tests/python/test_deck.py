@@ -147,3 +147,27 @@ def test_indicial_function_and_static_coefficients():
     assert c["lift"][1] - c["lift"][0] == pytest.approx(0.01 * deck.lift_slope, rel=1e-3)
     assert deck.valid_range == pytest.approx((-np.radians(6), np.radians(6)))
     assert "lift_gust" in windloads.Deck.load("flat_plate").functions and "lift_gust" not in deck.functions
+
+
+def test_an_ill_conditioned_deck_warns_through_python_warnings(tmp_path):
+    """Issue 14: fast lags (Phi(0) = -4e8) load with a windloads.ConfigWarning naming the file,
+    the line, the function and the value; a shipped deck gives none; "error" makes it raise."""
+    import warnings
+    text = (CONFIG / "decks" / "tsurumi.yaml").read_text().replace("moment_alpha: {a: [0.305], b: [0.390]}",
+                                                                   "moment_alpha: {a: [0.3, 4.0e8], b: [0.39, 1.3e5]}")
+    deck_file = tmp_path / "fast.yaml"
+    deck_file.write_text(text)
+    line = 1 + text.splitlines().index(next(l for l in text.splitlines() if "moment_alpha:" in l))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        deck = windloads.Deck.load(deck_file)
+        windloads.Deck.load("tsurumi")
+    assert deck.functions["moment_alpha"].initial_value() == pytest.approx(1 - 0.3 - 4.0e8)
+    messages = [str(w.message) for w in caught if issubclass(w.category, windloads.ConfigWarning)]
+    assert len(messages) == 2, messages
+    assert f"fast.yaml:{line}: indicial_functions.moment_alpha: ill-conditioned: Phi(0) = 1 - sum a_j = -4e+08" in messages[0]
+    assert "initial_history: steady" in messages[1]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", windloads.ConfigWarning)
+        with pytest.raises(windloads.ConfigWarning, match="moment_alpha"):
+            windloads.Deck.load(deck_file)

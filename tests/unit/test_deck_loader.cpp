@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "test_support.hpp"
+#include "windloads/config/config_warning.hpp"
 
 using namespace windloads;
 
@@ -158,4 +159,67 @@ TEST(DeckLoader, SyntaxErrorNamesTheLine) {
 
 TEST(DeckLoader, MissingFileIsAnError) {
     EXPECT_THROW(config::load_deck_file("/nonexistent/deck.yaml"), config::ConfigError);
+}
+
+namespace {
+// Loads the text from a real file, collecting the warnings the load gives.
+std::vector<std::string> load_warnings(const std::string& text, const std::string& name = "warned") {
+    const auto path = test_support::write_temp_file("deck_warn", name + ".yaml", text);
+    std::vector<std::string> warnings;
+    const auto previous = config::set_warning_handler([&](const std::string& m) { warnings.push_back(m); });
+    try {
+        config::load_deck_file(path.string());
+    } catch (...) {
+        config::set_warning_handler(previous);
+        throw;
+    }
+    config::set_warning_handler(previous);
+    return warnings;
+}
+}  // namespace
+
+// Issue 14: a deck fitted with fast lags (a = 4.0e8, b = 1.3e5) loads, with a warning per
+// function naming file, line, function and value; none of the shipped decks warns.
+TEST(DeckLoader, ExtremePhi0OrWeightWarnsNamingFileLineFunctionAndValue) {
+    for (const char* name : {"akashi", "tsurumi", "flat_plate"}) {
+        const std::string text = test_support::read_file(std::string(WINDLOADS_CONFIG_DIR) + "/decks/" + name + ".yaml");
+        EXPECT_TRUE(load_warnings(text, name).empty()) << name;
+    }
+    const auto fast = load_warnings(with("  moment_alpha: {a: [0.2], b: [0.1]}",
+                                         "  moment_alpha: {a: [0.17, 0.26, -6.137e7, 4.011e8], b: [0.054, 0.27, 2.0e4, 1.336e5]}"));
+    ASSERT_EQ(fast.size(), 2u);
+    EXPECT_NE(fast[0].find("warned.yaml:8: indicial_functions.moment_alpha: ill-conditioned: Phi(0) = 1 - sum a_j = -3.397e+08, "
+                           "largest |a_j| = 4.011e+08 (beyond 100)"),
+              std::string::npos)
+        << fast[0];
+    EXPECT_NE(fast[1].find("1 ill-conditioned indicial function"), std::string::npos) << fast[1];
+    EXPECT_NE(fast[1].find("initial_history: steady"), std::string::npos) << fast[1];
+    EXPECT_NE(fast[1].find("--max-weight"), std::string::npos) << fast[1];
+    // A large weight alone (two that cancel, Phi(0) = 0.6) warns too; just below both bounds: none.
+    EXPECT_EQ(load_warnings(with("  lift_heave:   {a: [0.2], b: [0.1]}", "  lift_heave:   {a: [150, -149.6], b: [3, 3.1]}")).size(), 2u);
+    EXPECT_TRUE(load_warnings(with("  lift_heave:   {a: [0.2], b: [0.1]}", "  lift_heave:   {a: [99, -0.5], b: [3, 3.1]}")).empty());
+    // A deck that fails to load gives its error and no warning.
+    std::vector<std::string> got;
+    const auto previous = config::set_warning_handler([&](const std::string& m) { got.push_back(m); });
+    EXPECT_NE(load_error(with("  moment_alpha: {a: [0.2], b: [0.1]}\n", "  moment_alpha: {a: [4e8], b: [1e5]}\n") + "extra: 1\n"), "");
+    config::set_warning_handler(previous);
+    EXPECT_TRUE(got.empty());
+}
+
+// MODEL.md: a Küssner-type gust function has psi(0) = 0 (sum a_j = 1).
+TEST(DeckLoader, GustFunctionWithAnOffsetIsAnErrorUnlessAllowed) {
+    const std::string gust = "gust_functions:\n  lift_gust:   {a: [0.5, 0.5], b: [0.13, 1.0]}\n  moment_gust: {a: [0.5, 0.2], b: [0.13, 1.0]}\n";
+    const std::string text = with("static_coefficients:", gust + "static_coefficients:");
+    expect_error(text, 12, "gust_functions.moment_gust", "psi(0) = 1 - sum a_j = 0.3, but a Küssner-type gust function starts from 0");
+    EXPECT_NE(load_error(text).find("allow_offset: true"), std::string::npos);
+    const std::string allowed = with("static_coefficients:", "gust_functions:\n  allow_offset: true\n" + gust.substr(gust.find('\n') + 1) +
+                                                                  "static_coefficients:");
+    EXPECT_EQ(load_error(allowed), "");
+    expect_error(with("static_coefficients:", "gust_functions:\n  allow_offset: maybe\n" + gust.substr(gust.find('\n') + 1) +
+                                                  "static_coefficients:"),
+                 11, "gust_functions.allow_offset", "expected true or false");
+    // Decimal coefficients that sum to 1 load.
+    EXPECT_EQ(load_error(with("static_coefficients:", "gust_functions:\n  lift_gust:   {a: [0.236, 0.764], b: [0.13, 1.0]}\n"
+                                                      "  moment_gust: {a: [0.1, 0.2, 0.7], b: [0.1, 0.5, 1.0]}\nstatic_coefficients:")),
+              "");
 }

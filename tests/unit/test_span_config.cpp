@@ -9,6 +9,7 @@
 #include "config/span.hpp"
 #include "motion/forced_motion.hpp"
 #include "test_support.hpp"
+#include "windloads/config/config_warning.hpp"
 
 using namespace windloads;
 namespace fs = std::filesystem;
@@ -125,4 +126,29 @@ TEST(ForcedMotion, CsvFileErrorsNameTheLine) {
     } catch (const config::ConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("bad.csv:3:"), std::string::npos) << e.what();
     }
+}
+
+// A deck shared by the sections of a span warns once per span load, not once per section.
+TEST(SpanConfig, AnIllConditionedDeckWarnsOncePerSpanLoad) {
+    std::string deck = test_support::read_file(WINDLOADS_CONFIG_DIR "/decks/tsurumi.yaml");
+    const std::string from = "moment_alpha: {a: [0.305], b: [0.390]}";
+    ASSERT_NE(deck.find(from), std::string::npos);
+    deck.replace(deck.find(from), from.size(), "moment_alpha: {a: [0.3, 4.0e8], b: [0.39, 1.3e5]}");
+    const auto deck_file = test_support::write_temp_file("span", "fast_lags.yaml", deck);
+    std::string text = "name: t\ntime_step: 0.01\nsteps: 10\nmotion: {kind: harmonic, amplitude: 0, frequency_hz: 1}\nsections:\n";
+    for (int id = 1; id <= 3; ++id) {
+        text += "  - {id: " + std::to_string(id) + ", y: " + std::to_string(10 * id) + ", deck: " + deck_file.string() +
+                ", influence_length: 1, mean_wind_speed: 40}\n";
+    }
+    const auto span_file = write_span("shared_deck.yaml", text);
+    std::vector<std::string> warnings;
+    const auto previous = config::set_warning_handler([&](const std::string& m) { warnings.push_back(m); });
+    const auto span = config::load_span_file(span_file.string());
+    config::set_warning_handler(previous);
+    ASSERT_EQ(span.sections.size(), 3u);
+    EXPECT_DOUBLE_EQ(span.sections[2].deck.moment_alpha.term(1).a, 4.0e8);
+    ASSERT_EQ(warnings.size(), 2u);  // the function, then what to do
+    EXPECT_NE(warnings[0].find("fast_lags.yaml:"), std::string::npos) << warnings[0];
+    EXPECT_NE(warnings[0].find("indicial_functions.moment_alpha: ill-conditioned: Phi(0) = 1 - sum a_j = -4e+08"), std::string::npos)
+        << warnings[0];
 }

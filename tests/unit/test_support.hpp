@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <unistd.h>
@@ -19,6 +20,11 @@ inline std::filesystem::path write_temp_file(const std::string& tag, const std::
     std::filesystem::create_directories(dir);
     std::ofstream(dir / name) << text;
     return dir / name;
+}
+
+inline std::string read_file(const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 inline aero::DeckAerodynamics shipped_deck(const std::string& name) {

@@ -16,6 +16,11 @@ typedef struct wl_client wl_client;
 
 enum { WL_OK = 0, WL_TIMEOUT = 1, WL_ERROR = 2 };
 
+/* wl_client_exchange's iteration for a held start (windloads::kHeldStart): the first step of a
+ * structure that starts displaced, explicit, with its motion held since ever before it (the
+ * steady start: the displacement is no step input).  0 is explicit, >= 1 a trial. */
+enum { WL_HELD_START = -3 };
+
 /* dds_config may be NULL (default configuration); timeout_s <= 0: 30 s.  NULL is returned on
  * failure, and wl_client_create_error says why. */
 wl_client* wl_client_create(int n_sections, const int* section_ids, int domain, const char* dds_config, double timeout_s);

@@ -15,7 +15,9 @@
 // Semantics (synchronous): every call returns when every section has answered, or throws
 // ClientTimeout naming the silent ones.  Iteration 0 is an explicit step (computed and committed
 // at once); iteration >= 1 a trial, computed from the committed state, which it does not change;
-// the same inputs always give the same loads.  A section that does not answer is sent the
+// kHeldStart the first step of a structure that starts displaced: explicit, its motion held
+// since ever before it (the steady start), so that the displacement is no indicial step; the same
+// inputs always give the same loads.  A section that does not answer is sent the
 // request again every resend_interval (a restarted node has missed it), until timeout.
 //
 // Sign convention (Scanlan): h, hdot positive DOWN, alpha nose-up; drag downwind, lift positive
@@ -37,6 +39,12 @@
 
 namespace windloads {
 
+// exchange()'s iteration for a held start: the first step (nothing committed yet), computed and
+// committed at once, with the history before it that motion held since ever (the section's steady
+// start, whatever the span's initial_history says).  Start a structure released from a
+// displacement with it: from rest, the displacement would be a step input, times Phi(0).
+constexpr int kHeldStart = -3;  // MOTION_HELD_START on the wire
+
 struct SectionMotion {
     double h = 0.0;         // [m], positive down
     double hdot = 0.0;      // [m/s]
@@ -51,6 +59,11 @@ struct WINDLOADS_CLIENT_API SectionLoad {
     double influence_length = 0.0;  // [m]
     std::uint32_t status = 0;       // Load status bits (idl/windloads.idl)
     bool valid() const;             // not flagged invalid or rejected
+    // The parts of lift and moment as the section computed them (they add up to lift and moment).
+    double lift_quasi_static = 0.0, moment_quasi_static = 0.0;
+    double lift_self_excited = 0.0, moment_self_excited = 0.0;
+    double lift_buffeting = 0.0, moment_buffeting = 0.0;
+    double effective_angle = 0.0;  // [rad] alpha + (hdot + w)/U
 };
 
 struct ClientOptions {
@@ -84,6 +97,7 @@ public:
     // Waits for every section's heartbeat and for the DDS match both ways.
     void wait_for_sections(double timeout_seconds);
     // The motion of every section, in the constructor's order; the loads in the same order.
+    // iteration: 0 explicit, >= 1 a trial, kHeldStart the held first step.
     std::vector<SectionLoad> exchange(long long step, int iteration, double time, const std::vector<SectionMotion>& motion);
     // Commits step with every section's last trial; returns the committed loads (= that trial's).
     std::vector<SectionLoad> commit(long long step);

@@ -19,7 +19,8 @@
 !
 ! Status codes, as in C: WL_OK (0), WL_TIMEOUT (1: a section did not answer; the message names
 ! it), WL_ERROR (2: anything else); wl_last_error(client) says what.  Iteration 0 is an explicit
-! step (computed and committed at once), iteration >= 1 a trial from the committed state.
+! step (computed and committed at once), iteration >= 1 a trial from the committed state,
+! WL_HELD_START the first step of a structure released from a displacement (held since ever).
 !
 ! Sign convention (Scanlan): h, hdot positive DOWN [m, m/s]; alpha nose-up [rad], total (the
 ! static angle included), alphadot [rad/s]; drag downwind, lift positive DOWN [N/m], moment
@@ -42,6 +43,9 @@ module windloads_client
   public :: c_double, c_int, c_long_long, c_ptr
 
   integer(c_int), parameter, public :: WL_OK = 0, WL_TIMEOUT = 1, WL_ERROR = 2
+  ! wl_exchange's iteration for a held start: the first step of a structure that starts
+  ! displaced, explicit, its motion held since ever before it (the steady start, no step input).
+  integer(c_int), parameter, public :: WL_HELD_START = -3
 
   ! A client: the C handle, its number of sections (to check the arrays' shapes), and the
   ! message of an error found here (a wrong shape) before C was called.

@@ -60,7 +60,9 @@ section nodes of a span over DDS, without seeing DDS (the C++ windloads::Client)
 Semantics (synchronous, as in C++): every call returns when every section has answered, or raises
 windloads.ClientTimeout (with .silent_sections) after `timeout` seconds.  Iteration 0 is an
 explicit step (computed and committed at once); iteration >= 1 a trial, computed from the
-committed state, which it does not change; the same inputs give the same loads, bit for bit.  A
+committed state, which it does not change; Client.HELD_START (-3) the first step of a structure
+that starts displaced: explicit, its motion held since ever before it (the steady start, so the
+displacement is no step input times Phi(0)); the same inputs give the same loads, bit for bit.  A
 section that does not answer is sent the request again every resend_interval seconds.
 
 Signs and units (Scanlan): h [m], hdot [m/s] positive DOWN, alpha [rad] nose-up (total, static
@@ -77,7 +79,9 @@ call, resend_interval [s], motion_topic, load_topic, heartbeat_topic.  Use it as
 
 void init_client(py::module_& m) {
     using namespace pybind11::literals;
-    py::class_<PyClient, std::shared_ptr<PyClient>>(m, "Client", kClientDoc)
+    py::class_<PyClient, std::shared_ptr<PyClient>> client_class(m, "Client", kClientDoc);
+    client_class.attr("HELD_START") = kHeldStart;
+    client_class
         .def(py::init([](const std::vector<int>& sections, int domain, const std::optional<std::string>& dds_config, double timeout,
                          double resend_interval, const std::string& motion_topic, const std::string& load_topic,
                          const std::string& heartbeat_topic) {
@@ -125,7 +129,8 @@ void init_client(py::module_& m) {
             }, "step"_a, "iteration"_a, "time"_a, "motions"_a,
             "exchange(step, iteration, time, motions) -> loads (n, 3): drag, lift, moment [N/m, N m/m] per section.\n"
             "motions (n, 4): h [m, down], hdot [m/s], alpha [rad, nose-up, total], alphadot [rad/s] per section.\n"
-            "iteration 0: an explicit step (computed and committed); >= 1: a trial from the committed state.")
+            "iteration 0: an explicit step (computed and committed); >= 1: a trial from the committed state;\n"
+            "Client.HELD_START: the first step of a structure released from a displacement (held since ever).")
         .def("commit", [](PyClient& c, long long step) {
                 auto loads = without_gil(c, [&](Client& client) { return client.commit(step); });
                 c.last = loads;

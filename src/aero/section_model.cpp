@@ -135,11 +135,12 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
         } else {
             // From rest, no history: an indicial step to x.  Steady: x held since ever, where
             // dy_j/ds = 0 gives y_j = a_j x (a b = 0 term stays 0).
+            const bool steady = p_.initial_history == InitialHistory::steady || in.held;
             for (std::size_t c = 0; c < channel_count; ++c) {
                 state.memory[c] = ExactMemory{};
                 state.memory[c].last_input = x[c];
                 state.memory[c].previous_input = x[c];
-                if (p_.initial_history == InitialHistory::steady) {
+                if (steady) {
                     for (int j = 0; j < functions_[c].term_count(); ++j) {
                         const auto& term = functions_[c].term(j);
                         state.memory[c].y[static_cast<std::size_t>(j)] = term.b > 0.0 ? term.a * x[c] : 0.0;
@@ -153,7 +154,7 @@ SectionLoads SectionModel::step(SectionState& state, const SectionInput& in) con
             return invalid_loads(status::step_not_supported);
         }
         // Steady start: the history filled with the first input, as if held since ever.
-        if (!state.started && p_.initial_history == InitialHistory::steady) {
+        if (!state.started && (p_.initial_history == InitialHistory::steady || in.held)) {
             fill_steady(thesis_kernel_, state.history, x.data());
         } else {
             push_sample(thesis_kernel_, state.history, x.data());

@@ -98,7 +98,20 @@ struct Client::Impl {
     }
 
     static SectionLoad to_load(const windloads_Load& l) {
-        return {l.drag, l.lift, l.moment, l.influence_length, l.status};
+        SectionLoad s;
+        s.drag = l.drag;
+        s.lift = l.lift;
+        s.moment = l.moment;
+        s.influence_length = l.influence_length;
+        s.status = l.status;
+        s.lift_quasi_static = l.lift_quasi_static;
+        s.moment_quasi_static = l.moment_quasi_static;
+        s.lift_self_excited = l.lift_self_excited;
+        s.moment_self_excited = l.moment_self_excited;
+        s.lift_buffeting = l.lift_buffeting;
+        s.moment_buffeting = l.moment_buffeting;
+        s.effective_angle = l.effective_angle;
+        return s;
     }
 
     std::vector<int> sections;
@@ -165,14 +178,17 @@ void Client::wait_for_sections(double timeout_seconds) {
 std::vector<SectionLoad> Client::exchange(long long step, int iteration, double time, const std::vector<SectionMotion>& motion) {
     auto& m = *impl_;
     if (motion.size() != m.sections.size()) throw std::invalid_argument("one motion per section is needed");
-    if (iteration < 0) throw std::invalid_argument("iteration must be 0 (explicit) or >= 1 (trial)");
+    static_assert(kHeldStart == windloads_MOTION_HELD_START, "the client's held start is the wire's");
+    if (iteration < 0 && iteration != kHeldStart) {
+        throw std::invalid_argument("iteration must be 0 (explicit), >= 1 (trial) or kHeldStart (the held first step)");
+    }
     std::vector<windloads_Motion> samples;
     for (std::size_t i = 0; i < motion.size(); ++i) {
         samples.push_back({m.sections[i], step, iteration, time, motion[i].h, motion[i].hdot, motion[i].alpha, motion[i].alphadot});
     }
     std::vector<SectionLoad> out;
     for (const auto& l : m.round_trip(samples)) out.push_back(Impl::to_load(l));
-    if (iteration == 0) m.last_committed = step;
+    if (iteration == 0 || iteration == kHeldStart) m.last_committed = step;
     else m.last_trial = samples;
     return out;
 }

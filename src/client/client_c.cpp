@@ -5,6 +5,8 @@
 
 #include "windloads/client.hpp"
 
+static_assert(WL_HELD_START == windloads::kHeldStart, "the C held start is the C++ one");
+
 struct wl_client {
     std::unique_ptr<windloads::Client> client;
     std::string error;

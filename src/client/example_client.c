@@ -46,7 +46,8 @@ static const char* const usage_text =
     "  --pitch-damping Z      fraction of critical (default 0.005)\n"
     "                         every section's; the defaults are config/structures/tsurumi_section.yaml's\n"
     "  --initial-pitch RAD    initial rotation from the static angle (default 0.01)\n"
-    "  --initial-heave M      initial vertical displacement, down (default 0)\n"
+    "  --initial-heave M      initial vertical displacement, down (default 0); a displaced start\n"
+    "                         is a held start (WL_HELD_START: the deck held there since ever)\n"
     "  --tolerance X          relative change in motion that ends the trials (default 1e-8)\n"
     "  --max-iterations N     trials per step before giving up (default 50)\n"
     "  --domain N             DDS domain (default 0)\n"
@@ -341,14 +342,19 @@ static int run(const options* o, wl_client* c, FILE* out, long long* done, doubl
         goto done;
     }
 
-    /* Step 0, explicit: the initial state's loads, and the accelerations (1) consistent with them. */
+    /* Step 0, explicit: the initial state's loads, and the accelerations (1) consistent with them.
+     * A displaced structure has been held there: a held start (WL_HELD_START), so that the
+     * sections start from the matching steady history, as windloads-solver does. */
     for (int i = 0; i < n; ++i) {
         x[i].h = o->initial_heave;
         x[i].a = o->initial_pitch;
     }
     unknowns(n, x, v);
     motions_of(o, v, motions);
-    if ((rc = wl_client_exchange(c, 0, 0, 0.0, motions, loads)) != WL_OK) goto client_error;
+    {
+        const int held = o->initial_heave != 0.0 || o->initial_pitch != 0.0;
+        if ((rc = wl_client_exchange(c, 0, held ? WL_HELD_START : 0, 0.0, motions, loads)) != WL_OK) goto client_error;
+    }
     if ((bad = rejected(n, loads))) goto rejected_load;
     for (int i = 0; i < n; ++i) {
         x[i].hddot = loads[3 * i + 1] / o->mass - 2.0 * o->zeta_h * s.wh * x[i].hdot - s.wh * s.wh * x[i].h;

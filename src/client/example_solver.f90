@@ -131,7 +131,8 @@ contains
       "  --pitch-damping Z      fraction of critical (default 0.005)", &
       "                         every section's; the defaults are config/structures/tsurumi_section.yaml's", &
       "  --initial-pitch RAD    initial rotation from the static angle (default 0.01)", &
-      "  --initial-heave M      initial vertical displacement, down (default 0)", &
+      "  --initial-heave M      initial vertical displacement, down (default 0); a displaced start", &
+      "                         is a held start (WL_HELD_START: the deck held there since ever)", &
       "  --tolerance X          relative change in motion that ends the trials (default 1e-8)", &
       "  --max-iterations N     trials per step before giving up (default 50)", &
       "  --domain N             DDS domain (default 0)", &
@@ -234,13 +235,19 @@ contains
     logical :: converged
 
     ! Step 0, explicit: the initial state's loads, and the accelerations (1) consistent with them.
+    ! A displaced structure has been held there: a held start (WL_HELD_START), so that the
+    ! sections start from the matching steady history, as windloads-solver does.
     x = 0.0_dp
     x(1, :) = initial_heave
     x(4, :) = initial_pitch
     step = 0
     call unknowns(x, v)
     call motions_of(v, motions)
-    rc = wl_exchange(client, step, 0, 0.0_dp, motions, loads)
+    if (abs(initial_heave) > 0.0_dp .or. abs(initial_pitch) > 0.0_dp) then  ! displaced
+      rc = wl_exchange(client, step, WL_HELD_START, 0.0_dp, motions, loads)
+    else
+      rc = wl_exchange(client, step, 0, 0.0_dp, motions, loads)
+    end if
     if (rc /= WL_OK) then
       status = client_failed(rc)
       return

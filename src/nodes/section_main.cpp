@@ -32,7 +32,9 @@ it waits that long and then uses zero gust, flagged 'gust unavailable' (512).
 Coupling (Motion.iteration): 0 an explicit step (computed and committed); >= 1 a trial, the
 load from the committed state, which stays; -1 commit the step with its last trial's input (the
 committed load comes back with iteration -1, equal to the last trial's bit for bit); -2 roll back
-to the state committed after the given step (the last 256 are kept).
+to the state committed after the given step (the last 256 are kept); -3 a held start: the first
+step, explicit, its motion held since ever before it (the steady start whatever the span's
+initial_history: a structure released from a displacement), rejected once a step is committed.
 
 Checkpoints: with --checkpoint FILE the committed state is written (atomically) every
 --checkpoint-every committed steps (default 1), before that step's load goes out, and on
@@ -184,7 +186,9 @@ int run(int argc, char** argv) {
     // made-up gust unless the span's gust.timeout_s says so, and then it is flagged.  New motions
     // are taken only when none waits; meanwhile the Motion reader keeps the newest 256 (older
     // ones become a flagged step gap).
-    auto needs_gust = [&](const windloads_Motion& m) { return gust_reader && m.iteration >= 0 && std::isfinite(m.time); };
+    auto needs_gust = [&](const windloads_Motion& m) {
+        return gust_reader && (m.iteration >= 0 || m.iteration == windloads_MOTION_HELD_START) && std::isfinite(m.time);
+    };
     auto handle_pending = [&](HostedSection& h) {
         while (!h.pending.empty()) {
             const windloads_Motion& m = h.pending.front();

@@ -81,14 +81,18 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
         last_commit_ = reply(m, loads, 0, compute);
         return last_commit_;
     }
-    if (m.iteration < 0) return rejected(m);
+    // A held start is an explicit step whose input has been held since ever (the steady start):
+    // only the first step of a section, before anything is committed.
+    const bool held = m.iteration == windloads_MOTION_HELD_START;
+    const bool explicit_step = m.iteration == windloads_MOTION_EXPLICIT || held;
+    if (m.iteration < 0 && !held) return rejected(m);
 
     // An explicit step or a trial: for the step after the last committed one.
     if (m.step <= last_step_) {
         // The last explicit step sent again (a source that lost its answer to a restart): the
         // same answer, bit for bit.  Anything older or a trial gets none.
-        if (m.iteration == windloads_MOTION_EXPLICIT && m.step == last_step_ && last_commit_ && last_commit_->step == m.step &&
-            last_commit_->iteration == windloads_MOTION_EXPLICIT) {
+        if (explicit_step && m.step == last_step_ && last_commit_ && last_commit_->step == m.step &&
+            last_commit_->iteration == m.iteration) {
             return sent_again();
         }
         ++(m.step == last_step_ ? counters_.rejected_duplicate : counters_.rejected_out_of_order);
@@ -99,15 +103,17 @@ std::optional<windloads_Load> SectionService::handle(const windloads_Motion& m, 
         extra |= windloads_LOAD_STEP_GAP;
         ++counters_.step_gaps;
     }
+    if (held && state_.started) return rejected(m);  // a history exists already: it cannot have been held
     auto input = section_input(m, u, w);
     // A gap or a zero gust in place of the field: the input may jump here (linear input around it).
     input.discontinuous = (extra & (windloads_LOAD_STEP_GAP | windloads_LOAD_GUST_UNAVAILABLE)) != 0;
+    input.held = held;
     const double start = now_seconds();
-    const auto loads = m.iteration == windloads_MOTION_EXPLICIT ? model_.step(state_, input) : model_.trial(state_, input);
+    const auto loads = explicit_step ? model_.step(state_, input) : model_.trial(state_, input);
     const double compute = now_seconds() - start;
     if (!loads.valid()) {
         ++counters_.non_finite_inputs;  // (or implausible) the step stays open: a corrected sample is accepted
-    } else if (m.iteration == windloads_MOTION_EXPLICIT) {
+    } else if (explicit_step) {
         last_step_ = m.step;
         remember_commit();
         last_commit_ = reply(m, loads, extra, compute);

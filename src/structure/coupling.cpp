@@ -1,6 +1,8 @@
 #include "structure/coupling.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -14,17 +16,35 @@ InProcessLoads::InProcessLoads(std::vector<aero::SectionParameters> sections, Gu
     last_trial_.resize(models_.size());
 }
 
+namespace {
+SectionForce force_of(const aero::SectionLoads& l) {
+    SectionForce f;
+    f.lift = l.total.lift;
+    f.moment = l.total.moment;
+    f.status = l.status;
+    f.valid = l.valid();
+    f.lift_quasi_static = l.quasi_static.lift;
+    f.moment_quasi_static = l.quasi_static.moment;
+    f.lift_self_excited = l.self_excited.lift;
+    f.moment_self_excited = l.self_excited.moment;
+    f.lift_buffeting = l.buffeting.lift;
+    f.moment_buffeting = l.buffeting.moment;
+    return f;
+}
+}  // namespace
+
 std::vector<SectionForce> InProcessLoads::exchange(long long, int iteration, double time,
                                                    const std::vector<SectionKinematics>& motion) {
     std::vector<SectionForce> out;
+    const bool held = iteration == kHeldStartIteration;
     for (std::size_t i = 0; i < models_.size(); ++i) {
         double u = 0.0, w = 0.0;
         if (gust_) gust_(i, time, u, w);
-        const aero::SectionInput in{time, motion[i].h, motion[i].hdot, motion[i].alpha, motion[i].alphadot, u, w};
-        const auto l = iteration == 0 ? models_[i].step(states_[i], in) : models_[i].trial(states_[i], in);
-        if (!l.valid()) throw std::runtime_error("section " + std::to_string(i) + ": the model rejected the motion");
-        if (iteration > 0) last_trial_[i] = in;
-        out.push_back({l.total.lift, l.total.moment});
+        aero::SectionInput in{time, motion[i].h, motion[i].hdot, motion[i].alpha, motion[i].alphadot, u, w};
+        in.held = held;
+        const auto l = iteration == 0 || held ? models_[i].step(states_[i], in) : models_[i].trial(states_[i], in);
+        if (iteration > 0 && l.valid()) last_trial_[i] = in;  // a section node keeps no invalid trial either
+        out.push_back(force_of(l));
     }
     return out;
 }
@@ -74,6 +94,180 @@ ModalState advance(const ModalStructure& structure, const ModalState& x, double 
 StepRecord record(const ModalStructure& structure, double t, const ModalState& x, const std::vector<SectionForce>& f, int iterations) {
     return {t, section_states(structure, x), f, iterations, x.q};
 }
+
+std::string number(double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", x);
+    return text;
+}
+
+// What the status bits of a load flagged invalid say (aero::status; 1024: Load's LOAD_REJECTED).
+std::string status_words(std::uint32_t st) {
+    std::string out;
+    auto add = [&](std::uint32_t bit, const char* words) {
+        if (st & bit) out += (out.empty() ? "" : "; ") + std::string(words) + " (" + std::to_string(bit) + ")";
+    };
+    add(aero::status::non_finite_input, "non-finite input: the motion sent was not a number");
+    add(aero::status::time_not_increasing, "time not increasing");
+    add(aero::status::step_not_supported, "step not supported: the thesis scheme takes its one ds");
+    add(aero::status::implausible_input,
+        "implausible input: a motion beyond any deck's (|alpha - alpha_s| > 2 pi, |hdot|, |u|, |w| > 1000 U or |h| > 10 km)");
+    add(1024u, "rejected: the section had nothing to do it with (a commit without its trial, a held start after a commit)");
+    return out.empty() ? "status " + std::to_string(st) : out;
+}
+
+// One part of one load, with its coefficient (L/(qB) or M/(qB^2)).
+struct Part {
+    std::string name;  // "self-excited moment"
+    double value = 0.0;
+    double coefficient = 0.0;
+    bool moment = false;
+    int kind = 0;  // 0 quasi-static, 1 self-excited, 2 buffeting
+};
+
+std::vector<Part> parts_of(const SectionForce& f, const aero::SectionParameters& p) {
+    const double q = 0.5 * p.air_density * p.mean_wind_speed * p.mean_wind_speed;
+    const double qB = q * p.deck.width, qBB = qB * p.deck.width;
+    return {{"quasi-static lift", f.lift_quasi_static, f.lift_quasi_static / qB, false, 0},
+            {"self-excited lift", f.lift_self_excited, f.lift_self_excited / qB, false, 1},
+            {"buffeting lift", f.lift_buffeting, f.lift_buffeting / qB, false, 2},
+            {"quasi-static moment", f.moment_quasi_static, f.moment_quasi_static / qBB, true, 0},
+            {"self-excited moment", f.moment_self_excited, f.moment_self_excited / qBB, true, 1},
+            {"buffeting moment", f.moment_buffeting, f.moment_buffeting / qBB, true, 2}};
+}
+
+const Part& largest(const std::vector<Part>& parts) {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < parts.size(); ++i) {
+        if (std::abs(parts[i].coefficient) > std::abs(parts[k].coefficient)) k = i;
+    }
+    return parts[k];
+}
+
+// The functions a part goes through, with their Phi(0), the largest |Phi(0)| first.
+std::vector<std::pair<std::string, double>> functions_of(const Part& part, const aero::SectionParameters& p) {
+    std::vector<std::pair<std::string, double>> f;
+    const auto& d = p.deck;
+    if (part.kind == 1) {
+        f = part.moment ? decltype(f){{"moment_alpha", d.moment_alpha.initial_value()}, {"moment_heave", d.moment_heave.initial_value()}}
+                        : decltype(f){{"lift_alpha", d.lift_alpha.initial_value()}, {"lift_heave", d.lift_heave.initial_value()}};
+    } else if (part.kind == 2) {
+        const bool kussner = p.gust_admittance == aero::GustAdmittance::kussner_type && d.lift_gust && d.moment_gust;
+        if (part.moment) f = {{kussner ? "moment_gust" : "moment_heave", (kussner ? *d.moment_gust : d.moment_heave).initial_value()}};
+        else f = {{kussner ? "lift_gust" : "lift_heave", (kussner ? *d.lift_gust : d.lift_heave).initial_value()}};
+    }
+    std::sort(f.begin(), f.end(), [](const auto& a, const auto& b) { return std::abs(a.second) > std::abs(b.second); });
+    return f;
+}
+
+// Judges the loads of one exchange; throws std::runtime_error naming what stopped the run.
+class LoadJudge {
+public:
+    LoadJudge(const CouplingSettings& s, const std::vector<double>& static_angles, bool held)
+        : s_(s), static_angles_(static_angles), held_(held) {}
+
+    void operator()(const std::vector<SectionForce>& forces, long long step, int iteration,
+                    const std::vector<SectionKinematics>& motion, const std::vector<StepRecord>& history) const {
+        for (std::size_t i = 0; i < forces.size(); ++i) {
+            const auto& f = forces[i];
+            const std::string where = "step " + std::to_string(step) + (iteration > 0 ? " (trial " + std::to_string(iteration) + ")" : "") +
+                                      ": section " + name(i);
+            if (!f.valid) invalid(where, i, f, motion[i], history);
+            if (i >= s_.sections.size()) continue;
+            const auto parts = parts_of(f, s_.sections[i]);
+            const Part& worst = largest(parts);
+            if (std::abs(worst.coefficient) > kImplausibleCoefficient) implausible(where, i, worst, parts, step, motion[i], history);
+        }
+    }
+
+private:
+    std::string name(std::size_t i) const {
+        return i < s_.section_ids.size() ? std::to_string(s_.section_ids[i]) : "#" + std::to_string(i);
+    }
+    bool steady_start(std::size_t i) const {
+        return held_ || (i < s_.sections.size() && s_.sections[i].initial_history == aero::InitialHistory::steady);
+    }
+    // The inputs a section saw: alpha - alpha_s and hdot/U.
+    std::string inputs(std::size_t i, const SectionKinematics& m) const {
+        std::string out = "alpha - alpha_s = " + number(m.alpha - static_angles_[i]) + " rad";
+        if (i < s_.sections.size()) out += ", hdot/U = " + number(m.hdot / s_.sections[i].mean_wind_speed);
+        return out;
+    }
+    // How the motion grew: the largest |alpha - alpha_s| and |hdot|/U committed, and since when
+    // they were small.
+    std::string growth(std::size_t i, const SectionKinematics& now, const std::vector<StepRecord>& history) const {
+        if (history.empty()) return "";
+        const double U = i < s_.sections.size() ? s_.sections[i].mean_wind_speed : 1.0;
+        const auto& first = history.front().state[i];
+        return " (|alpha - alpha_s| from " + number(std::abs(first.alpha)) + " rad at the start to " +
+               number(std::abs(now.alpha - static_angles_[i])) + " rad now, |hdot|/U to " + number(std::abs(now.hdot) / U) +
+               ", over " + std::to_string(history.size()) + " steps)";
+    }
+
+    [[noreturn]] void invalid(const std::string& where, std::size_t i, const SectionForce& f, const SectionKinematics& m,
+                              const std::vector<StepRecord>& history) const {
+        std::string message = where + " flagged its load invalid: " + status_words(f.status) + "; the motion sent: " + inputs(i, m) + ".";
+        if (f.status & aero::status::implausible_input) {
+            message += "  Likeliest cause: a diverging response, the loads driving the structure beyond any deck's motion" +
+                       growth(i, m, history) + ".";
+            if (!history.empty() && i < s_.sections.size()) {
+                const auto parts = parts_of(history.back().force[i], s_.sections[i]);
+                const Part& worst = largest(parts);
+                message += "  The largest part of the last committed load: " + worst.name + " " + number(worst.value) +
+                           (worst.moment ? " N m/m (M/(qB^2) = " : " N/m (L/(qB) = ") + number(worst.coefficient) + ").";
+            }
+        }
+        throw std::runtime_error(message);
+    }
+
+    [[noreturn]] void implausible(const std::string& where, std::size_t i, const Part& worst, const std::vector<Part>& parts,
+                                  long long step, const SectionKinematics& m, const std::vector<StepRecord>& history) const {
+        std::string message = where + ": implausible load: " + worst.name + " " + number(worst.value) +
+                              (worst.moment ? " N m/m (M/(qB^2) = " : " N/m (L/(qB) = ") + number(worst.coefficient) +
+                              ", beyond " + number(kImplausibleCoefficient) + ": no deck's); the other parts' coefficients:";
+        for (const auto& p : parts) {
+            if (&p != &worst) message += " " + p.name + " " + number(p.coefficient) + ",";
+        }
+        message.back() = ';';
+        message += " the inputs: " + inputs(i, m) + ".";
+        const auto& p = s_.sections[i];
+        const auto functions = functions_of(worst, p);
+        // A jump: the first step, or the part a hundredth of this or less at the last commit.
+        bool jumped = history.empty() || step == 0;
+        if (!jumped) {
+            const auto before = parts_of(history.back().force[i], p);
+            for (const auto& b : before) {
+                if (b.name == worst.name) jumped = std::abs(b.coefficient) <= 0.01 * std::abs(worst.coefficient);
+            }
+        }
+        const bool large_phi0 = !functions.empty() && std::abs(functions.front().second) > aero::kLargeInitialValue;
+        if (worst.kind == 0) {
+            message += "  Likeliest cause: the deck's static coefficients at the static angle (the quasi-static part does not "
+                       "depend on the motion).";
+        } else if (jumped) {
+            message += "  Likeliest cause: an input step on a function with a large Phi(0):";
+            for (const auto& [fn, phi0] : functions) message += " " + fn + " Phi(0) = " + number(phi0) + ",";
+            message.back() = '.';
+            if (step == 0 && !steady_start(i)) {
+                message += "  The section started from rest, so the structure's initial displacement entered as a step "
+                           "times Phi(0): start from the steady history (windloads-solver --initial-history steady, its default "
+                           "for a displaced structure; or model: {initial_history: steady} in the span)";
+            } else {
+                message += "  The input jumped at this step";
+            }
+            if (large_phi0) message += ", or refit the deck bounded (windloads-fit --max-weight, --max-rate or --max-phi0)";
+            message += ".";
+        } else {
+            message += "  Likeliest cause: a diverging response" + growth(i, m, history) +
+                       ": flutter above its onset, or a time step too coarse for the response.";
+        }
+        throw std::runtime_error(message);
+    }
+
+    const CouplingSettings& s_;
+    const std::vector<double>& static_angles_;
+    bool held_;
+};
 }  // namespace
 
 std::vector<StepRecord> run_coupled(const std::vector<SectionOscillator>& structure, const std::vector<double>& static_angles,
@@ -95,11 +289,21 @@ void run_coupled(const ModalStructure& structure, const std::vector<double>& sta
     if (structure.sections() != static_angles.size() || x.q.size() != structure.modes.size()) {
         throw std::invalid_argument("one static angle per section and one initial coordinate per mode");
     }
+    if (!s.sections.empty() && s.sections.size() != static_angles.size()) {
+        throw std::invalid_argument("CouplingSettings::sections: one parameter set per section, or none");
+    }
     x.qdot.resize(x.q.size(), 0.0);
     x.qddot.resize(x.q.size(), 0.0);
     const double dt = s.time_step;
     history.clear();
-    auto force = loads.exchange(0, 0, 0.0, kinematics(unknowns(section_states(structure, x)), static_angles));
+    // A displaced structure has been held there: a held start, unless the run asks for rest.
+    bool displaced = false;
+    for (double q : x.q) displaced = displaced || q != 0.0;
+    const bool held = displaced && s.initial_history == aero::InitialHistory::steady;
+    const LoadJudge judge(s, static_angles, held);
+    const auto first = kinematics(unknowns(section_states(structure, x)), static_angles);
+    auto force = loads.exchange(0, held ? kHeldStartIteration : 0, 0.0, first);
+    judge(force, 0, 0, first, history);
     {
         std::vector<double> lift, moment;
         split(force, lift, moment);
@@ -112,7 +316,9 @@ void run_coupled(const ModalStructure& structure, const std::vector<double>& sta
         // The explicit step, also the implicit predictor: the structure moved by the last loads.
         auto predicted = advance(structure, x, dt, force, s.integrator);
         if (s.scheme == Coupling::explicit_staggered) {
-            force = loads.exchange(n, 0, t, kinematics(unknowns(section_states(structure, predicted)), static_angles));
+            const auto motion = kinematics(unknowns(section_states(structure, predicted)), static_angles);
+            force = loads.exchange(n, 0, t, motion);
+            judge(force, n, 0, motion, history);
             x = predicted;
             history.push_back(record(structure, t, x, force, 1));
             continue;
@@ -122,7 +328,9 @@ void run_coupled(const ModalStructure& structure, const std::vector<double>& sta
         bool converged = false;
         int i = 1;
         for (; i <= s.max_iterations; ++i) {
-            const auto trial_force = loads.exchange(n, i, t, kinematics(v, static_angles));
+            const auto motion = kinematics(v, static_angles);
+            const auto trial_force = loads.exchange(n, i, t, motion);
+            judge(trial_force, n, i, motion, history);
             const auto moved = advance(structure, x, dt, trial_force, s.integrator);
             const auto v_new = unknowns(section_states(structure, moved));
             std::vector<double> r(v.size());

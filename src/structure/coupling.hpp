@@ -8,8 +8,19 @@
 //            structure to t + dt, the new motion is the next trial, with Aitken's dynamic
 //            relaxation on the residual, until the change in motion is below the tolerance; then
 //            the step is committed (the sections advance with the last trial).
+//
+// Start.  A structure that starts displaced has been held there: its first step goes out as a
+// held start (kHeldStartIteration), so that the sections start from the matching steady history
+// and the displacement is no step input (times Phi(0), -3.4e8 for a deck fitted with fast lags).
+// CouplingSettings::initial_history = rest sends a plain explicit first step instead.
+//
+// Stops.  A load a section flagged invalid, or a part of a load beyond any deck's (a coefficient
+// |L/(qB)| or |M/(qB^2)| above kImplausibleCoefficient), stops the run with a message naming the
+// section, the step, the part (quasi-static, self-excited, buffeting; lift, moment) and the
+// likeliest cause: an input step on a function with a large Phi(0), or a diverging response.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -25,10 +36,30 @@ struct SectionKinematics {
 };
 
 struct SectionForce {
-    double lift, moment;  // per unit span
+    double lift = 0.0, moment = 0.0;  // per unit span
+    // As the section reported them: its status bits (aero::status; Load.status on the wire), and
+    // false when it flagged the load invalid or rejected the request (then the values are NaN).
+    std::uint32_t status = 0;
+    bool valid = true;
+    // The parts of lift and moment (they add up to the totals).
+    double lift_quasi_static = 0.0, moment_quasi_static = 0.0;
+    double lift_self_excited = 0.0, moment_self_excited = 0.0;
+    double lift_buffeting = 0.0, moment_buffeting = 0.0;
 };
 
-// Where loads come from.  exchange(iteration 0) computes and commits; >= 1 is a trial.
+// The first step of a structure that starts displaced: explicit, its input held since ever
+// (windloads::kHeldStart in the client, MOTION_HELD_START on the wire).
+constexpr int kHeldStartIteration = -3;
+
+// A part of a load whose coefficient |L/(qB)| or |M/(qB^2)| is beyond this is no deck's: under
+// motion a bridge deck's coefficients stay within ~10 (slopes |C'| <= 2 pi, the shipped decks'
+// |Phi| <= 13, rotations under a radian, |hdot|/U under 1), so 1000 is two orders of magnitude
+// above anything physical, yet below the first load of a deck fitted with fast lags started from
+// rest (moment 5.3e6, lift 6.7e3 for Theodorsen's plate fitted to K = 8).
+constexpr double kImplausibleCoefficient = 1000.0;
+
+// Where loads come from.  exchange(iteration 0 or kHeldStartIteration) computes and commits;
+// >= 1 is a trial.
 class LoadProvider {
 public:
     virtual ~LoadProvider() = default;
@@ -60,6 +91,15 @@ enum class Coupling { explicit_staggered, implicit_aitken };
 
 struct CouplingSettings {
     Coupling scheme = Coupling::implicit_aitken;
+    // The history before the first step of a structure that starts displaced: steady (held there
+    // since ever: a held start) or rest (a plain explicit step: the displacement is a step input).
+    // An undisplaced structure starts with a plain explicit step either way (the two agree).
+    aero::InitialHistory initial_history = aero::InitialHistory::steady;
+    // The sections' parameters and ids, in the order of the loads: to judge each load part's size
+    // (q, B) and explain a stop (functions, initial history).  Empty: loads are only checked for
+    // validity, and a stop names the section by its index.
+    std::vector<aero::SectionParameters> sections;
+    std::vector<int> section_ids;
     double time_step = 0.01;   // [s]
     long long steps = 1000;
     double tolerance = 1e-8;   // on the change in motion, relative to its size (+ 1e-12 absolute)

@@ -43,6 +43,13 @@ Options:
   --initial-pitch RAD    section structure: initial rotation of every section (default 0.01)
   --initial-heave M      section structure: initial vertical displacement (default 0)
   --initial-modes LIST   modal structure: initial modal coordinates, one per mode (default 0.01 each)
+  --initial-history H    steady (default) or rest: the history before the first step of a structure
+                         that starts displaced.  steady: the deck has been held at its initial
+                         displacement since ever and is released (the first step goes out as a held
+                         start: every section starts from the matching steady history, whatever the
+                         span's initial_history); rest: nothing before, the displacement enters as a
+                         step input (times Phi(0)).  Refused with a span whose model says steady.
+                         A structure that starts undisplaced starts the same either way
   --in-process           compute the loads in this process instead of asking the section nodes
   --out FILE             CSV of every step: time, iterations, then h, alpha, lift, moment per section
                          (and q per mode for a modal structure)
@@ -50,11 +57,17 @@ Options:
   --domain N, --dds-config NAME|FILE   as for every node
   --help                 this text
 
-Prints a summary: steps, iterations per step (mean, max), wall time.
+Prints a summary: steps, iterations per step (mean, max), wall time.  A run stops (its steps so
+far still in --out) at a load a section flagged invalid or a part of a load beyond any deck's
+(|L/(qB)| or |M/(qB^2)| above 1000), saying which section, step and part (quasi-static,
+self-excited, buffeting; lift, moment) and the likeliest cause (an input step on a function with
+a large Phi(0), a diverging response).
 Exit status: 0, 1 failure (e.g. no convergence), 2 bad input, 3 a section did not answer.
 )";
 
 // The section nodes, through the client library.
+static_assert(structure::kHeldStartIteration == kHeldStart, "the coupling's held start is the client's");
+
 class NetworkLoads : public structure::LoadProvider {
 public:
     NetworkLoads(std::vector<int> ids, ClientOptions o) : client_(std::move(ids), o) {}
@@ -65,8 +78,18 @@ public:
         for (const auto& k : motion) m.push_back({k.h, k.hdot, k.alpha, k.alphadot});
         std::vector<structure::SectionForce> out;
         for (const auto& l : client_.exchange(step, iteration, time, m)) {
-            if (!l.valid()) throw std::runtime_error("a section flagged its load invalid at step " + std::to_string(step));
-            out.push_back({l.lift, l.moment});
+            structure::SectionForce f;
+            f.lift = l.lift;
+            f.moment = l.moment;
+            f.status = l.status;
+            f.valid = l.valid();  // run_coupled says why a run stops
+            f.lift_quasi_static = l.lift_quasi_static;
+            f.moment_quasi_static = l.moment_quasi_static;
+            f.lift_self_excited = l.lift_self_excited;
+            f.moment_self_excited = l.moment_self_excited;
+            f.lift_buffeting = l.lift_buffeting;
+            f.moment_buffeting = l.moment_buffeting;
+            out.push_back(f);
         }
         return out;
     }
@@ -79,7 +102,7 @@ private:
 int run(int argc, char** argv) {
     const cli::Args args(argc, argv, kUsage,
                          {"--span", "--structure", "--coupling", "--tolerance", "--steps", "--initial-pitch", "--initial-heave", "--initial-modes",
-                          "--integrator", "--rho-inf", "--out", "--timeout", "--domain", "--dds-config"},
+                          "--integrator", "--rho-inf", "--out", "--timeout", "--domain", "--dds-config", "--initial-history"},
                          {"--in-process"});
     const auto span = config::load_span(args.required("--span"));
     const auto structure = config::load_structure(args.required("--structure"));
@@ -107,6 +130,15 @@ int run(int argc, char** argv) {
         static_angles.push_back(s.static_angle);
         ids.push_back(s.id);
         params.push_back(config::section_parameters(span, s));
+    }
+    settings.sections = params;
+    settings.section_ids = ids;
+    if (args.choice("--initial-history", {"steady", "rest"}, "steady") == "rest") {
+        if (span.initial_history == aero::InitialHistory::steady) {
+            throw cli::UsageError("--initial-history rest: the span " + span.file +
+                                  " says model: {initial_history: steady}, so every section starts steady whatever the solver sends");
+        }
+        settings.initial_history = aero::InitialHistory::rest;
     }
     structure::ModalState initial;
     if (structure.modal()) {

@@ -257,3 +257,58 @@ TEST(CouplingNetwork, FlutterOnsetOverDdsWithinTwoPercentOfTheFrequencyDomain) {
     const double onset = speeds[0] + (speeds[1] - speeds[0]) * damping[0] / (damping[0] - damping[1]);
     EXPECT_NEAR(onset / fd.speed, 1.0, 0.02) << "time domain " << onset << " m/s, frequency domain " << fd.speed;
 }
+
+// A structure that starts displaced has been held there: windloads-solver's first step is a held
+// start, and the sections of a span that says nothing of initial_history start from the steady
+// history, over DDS as in-process, bit for bit; a held start is the first step only.
+TEST(CouplingNetwork, AHeldStartOverDdsIsTheSteadyStartAndEqualsTheInProcessRun) {
+    CoupledRun r("held", 120, {{"tsurumi", 120.0}, {"akashi", 40.0}}, 300);
+    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+    Process net(r.solver("net.csv"), r.log("net"));
+    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
+    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
+    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
+    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();
+    // The same as sections told by their span to start steady...
+    const std::string rest_span = r.text("span.yaml");
+    std::ofstream(r.span) << rest_span << "model: {initial_history: steady}\n";
+    Process steady(r.solver("steady.csv", {"--in-process"}), r.log("steady"));
+    ASSERT_TRUE(Process::exited_with(steady.wait(120), 0)) << steady.log();
+    EXPECT_EQ(r.text("net.csv"), r.text("steady.csv"));
+    // ...where a start from rest cannot be asked for: exit 2, saying why.
+    Process refused(r.solver("refused.csv", {"--in-process", "--initial-history", "rest"}), r.log("refused"));
+    EXPECT_TRUE(Process::exited_with(refused.wait(60), 2)) << refused.log();
+    EXPECT_NE(refused.log().find("says model: {initial_history: steady}"), std::string::npos) << refused.log();
+    // Asked for rest on the span that says nothing: the indicial step, another history.
+    std::ofstream(r.span) << rest_span;
+    Process rest(r.solver("rest.csv", {"--in-process", "--initial-history", "rest"}), r.log("rest"));
+    ASSERT_TRUE(Process::exited_with(rest.wait(120), 0)) << rest.log();
+    EXPECT_NE(r.text("rest.csv"), r.text("net.csv"));
+
+    // At a section: a held start answers like the steady model, is answered again when sent
+    // again, and is rejected once a step is committed.
+    Process section(r.section(1), r.log("s1b"));
+    ClientOptions o;
+    o.domain = r.domain;
+    o.dds_config = kConfig + "/dds/loopback.xml";
+    Client client({1}, o);
+    client.wait_for_sections(60);
+    const auto span = config::load_span_file(r.span.string());
+    auto p = config::section_parameters(span, span.sections[0]);
+    p.initial_history = aero::InitialHistory::steady;
+    const aero::SectionModel model(p);
+    auto state = model.initial_state();
+    const SectionMotion m{0.0, 0.0, 0.01, 0.0};
+    const auto expected = model.step(state, {0.0, m.h, m.hdot, m.alpha, m.alphadot, 0.0, 0.0});
+    const auto first = client.exchange(0, kHeldStart, 0.0, {m});
+    EXPECT_EQ(first[0].lift, expected.total.lift);
+    EXPECT_EQ(first[0].moment, expected.total.moment);
+    EXPECT_EQ(first[0].moment_self_excited, expected.self_excited.moment);
+    EXPECT_EQ(client.exchange(0, kHeldStart, 0.0, {m})[0].moment, expected.total.moment);  // sent again
+    const auto late = client.exchange(1, kHeldStart, 0.01, {m});
+    EXPECT_FALSE(late[0].valid());
+    EXPECT_NE(late[0].status & 1024u, 0u);  // LOAD_REJECTED
+    client.finish();
+    EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
+}

@@ -128,7 +128,9 @@ class Solver:
 
     def start(self, q0):
         x = {"q": q0, "qdot": [0.0] * len(q0), "qddot": [0.0] * len(q0), "force": [0.0] * len(q0)}
-        loads = self.client.exchange(0, 0, 0.0, self.motions(unknowns(section_states(self.modes, x, self.n))))
+        # A displaced structure has been held there: a held start, as windloads-solver sends it.
+        first = windloads.Client.HELD_START if any(q != 0.0 for q in q0) else 0
+        loads = self.client.exchange(0, first, 0.0, self.motions(unknowns(section_states(self.modes, x, self.n))))
         force = (list(loads[:, 1]), list(loads[:, 2]))
         return with_accelerations(self.modes, x, *force), force
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "aero/state_codec.hpp"
 #include "config/structure.hpp"
@@ -220,4 +221,156 @@ TEST(Checkpoint, StateRoundTripsExactlyAndRefusesAForeignOne) {
     auto cut = bytes;
     cut.pop_back();
     EXPECT_THROW(aero::decode_state(cut, print, step), aero::CheckpointError);
+}
+
+namespace {
+// Records the iteration of every exchange, passing the loads of the models in this process.
+class Recording : public structure::LoadProvider {
+public:
+    explicit Recording(std::vector<aero::SectionParameters> p) : inner_(std::move(p)) {}
+    std::vector<structure::SectionForce> exchange(long long step, int iteration, double time,
+                                                  const std::vector<structure::SectionKinematics>& motion) override {
+        iterations.push_back(iteration);
+        return inner_.exchange(step, iteration, time, motion);
+    }
+    void commit(long long step) override { inner_.commit(step); }
+    std::vector<int> iterations;
+
+private:
+    structure::InProcessLoads inner_;
+};
+
+aero::SectionParameters tsurumi_at(double U, aero::InitialHistory h = aero::InitialHistory::rest) {
+    aero::SectionParameters p;
+    p.deck = test_support::shipped_deck("tsurumi");
+    p.mean_wind_speed = U;
+    p.initial_history = h;
+    return p;
+}
+
+structure::CouplingSettings settings_for(const std::vector<aero::SectionParameters>& p, long long steps) {
+    structure::CouplingSettings s;
+    s.steps = steps;
+    s.sections = p;
+    for (std::size_t i = 0; i < p.size(); ++i) s.section_ids.push_back(static_cast<int>(i) + 1);
+    return s;
+}
+
+// Tsurumi with moment_alpha as windloads-fit fits Theodorsen's plate with apparent mass up to
+// K = 8 (fast lags: Phi(0) = -3.397e8).
+aero::SectionParameters fast_lag_section(double U) {
+    auto p = tsurumi_at(U);
+    p.deck.moment_alpha = aero::IndicialFunction(
+        {{0.169172177, 0.05406501908}, {0.259443531, 0.273264978}, {-61367368.81, 20446.89174}, {401085552.4, 133625.8279}});
+    return p;
+}
+
+std::string stop_message(const std::function<void()>& run) {
+    try {
+        run();
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return "";
+}
+}  // namespace
+
+TEST(Coupling, ADisplacedStructureStartsHeldFromTheSteadyHistoryUnlessAskedForRest) {
+    structure::OscillatorState x;
+    x.alpha = 0.01;
+    const auto rest_params = std::vector<aero::SectionParameters>{tsurumi_at(120.0)};
+    const auto steady_params = std::vector<aero::SectionParameters>{tsurumi_at(120.0, aero::InitialHistory::steady)};
+    Recording held(rest_params), steady(steady_params), rest(rest_params), still(rest_params);
+    auto s = settings_for(rest_params, 300);
+    const auto a = structure::run_coupled({tsurumi_like()}, {0.0}, {x}, held, s);
+    const auto b = structure::run_coupled({tsurumi_like()}, {0.0}, {x}, steady, settings_for(steady_params, 300));
+    EXPECT_EQ(held.iterations.front(), structure::kHeldStartIteration);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t n = 0; n < a.size(); ++n) {  // a held start is the steady start, bit for bit
+        ASSERT_TRUE(test_support::same_bits(a[n].force[0].moment, b[n].force[0].moment)) << n;
+        ASSERT_TRUE(test_support::same_bits(a[n].state[0].alpha, b[n].state[0].alpha)) << n;
+    }
+    s.initial_history = aero::InitialHistory::rest;
+    const auto c = structure::run_coupled({tsurumi_like()}, {0.0}, {x}, rest, s);
+    EXPECT_EQ(rest.iterations.front(), 0);
+    EXPECT_GT(std::abs(c[0].force[0].lift - a[0].force[0].lift), 0.1 * std::abs(a[0].force[0].lift));  // the indicial step
+    // An undisplaced structure: a plain explicit step (held and rest agree there).
+    structure::run_coupled({tsurumi_like()}, {0.0}, {structure::OscillatorState{}}, still, settings_for(rest_params, 10));
+    EXPECT_EQ(still.iterations.front(), 0);
+}
+
+// Issue 14: a deck fitted with fast lags, started from rest with a displacement, computed an
+// enormous load and stopped a step later with "a section flagged its load invalid".
+TEST(Coupling, AFastLagDeckStartedFromRestStopsNamingThePartAndThePhi0) {
+    const std::vector<aero::SectionParameters> p{fast_lag_section(171.0)};
+    structure::OscillatorState x;
+    x.alpha = 0.01;
+    auto s = settings_for(p, 500);
+    s.initial_history = aero::InitialHistory::rest;
+    structure::InProcessLoads from_rest(p);
+    const std::string message = stop_message([&] { structure::run_coupled({tsurumi_like()}, {0.0}, {x}, from_rest, s); });
+    for (const char* words : {"step 0: section 1: implausible load: self-excited moment ", "beyond 1000",
+                              "Likeliest cause: an input step on a function with a large Phi(0): moment_alpha Phi(0) = -3.397e+08",
+                              "started from rest", "--initial-history steady", "windloads-fit --max-weight"}) {
+        EXPECT_NE(message.find(words), std::string::npos) << words << "\n" << message;
+    }
+    // The same deck held at its displacement: no stop, and the response stays a small oscillation.
+    s.initial_history = aero::InitialHistory::steady;
+    structure::InProcessLoads held(p);
+    const auto h = structure::run_coupled({tsurumi_like()}, {0.0}, {x}, held, s);
+    ASSERT_EQ(h.size(), 500u);
+    EXPECT_LT(late_amplitude(h, 0.0), 0.0102);
+}
+
+namespace {
+// Loads from a script: the self-excited moment of step n is moment(n); everything else 0.
+class Scripted : public structure::LoadProvider {
+public:
+    explicit Scripted(std::function<double(long long)> moment) : moment_(std::move(moment)) {}
+    std::vector<structure::SectionForce> exchange(long long step, int, double, const std::vector<structure::SectionKinematics>&) override {
+        structure::SectionForce f;
+        f.moment = f.moment_self_excited = moment_(step);
+        return {f};
+    }
+    void commit(long long) override {}
+
+private:
+    std::function<double(long long)> moment_;
+};
+}  // namespace
+
+TEST(Coupling, AnImplausibleLoadSaysWhetherItJumpedOrGrew) {
+    const std::vector<aero::SectionParameters> p{fast_lag_section(171.0)};
+    const double qBB = 0.5 * 1.225 * 171.0 * 171.0 * 38.0 * 38.0;
+    auto s = settings_for(p, 400);
+    s.scheme = structure::Coupling::explicit_staggered;
+    structure::OscillatorState x;  // undisplaced: the loads alone decide
+    // A jump at step 100, from a plausible coefficient 0.5 to 2e4.
+    Scripted jump([&](long long n) { return (n < 100 ? 0.5 : 2e4) * qBB; });
+    const std::string jumped = stop_message([&] { structure::run_coupled({tsurumi_like()}, {0.0}, {x}, jump, s); });
+    EXPECT_NE(jumped.find("step 100: section 1: implausible load: self-excited moment"), std::string::npos) << jumped;
+    EXPECT_NE(jumped.find("an input step on a function with a large Phi(0): moment_alpha Phi(0) = -3.397e+08"), std::string::npos)
+        << jumped;
+    EXPECT_NE(jumped.find("The input jumped at this step"), std::string::npos) << jumped;
+    // Growth by 5% a step from 0.01: past 1000 at step 236, never a jump.
+    Scripted growth([&](long long n) { return 0.01 * std::pow(1.05, static_cast<double>(n)) * qBB; });
+    const std::string grew = stop_message([&] { structure::run_coupled({tsurumi_like()}, {0.0}, {x}, growth, s); });
+    EXPECT_NE(grew.find("step 236: section 1: implausible load: self-excited moment"), std::string::npos) << grew;
+    EXPECT_NE(grew.find("Likeliest cause: a diverging response"), std::string::npos) << grew;
+    EXPECT_EQ(grew.find("Phi(0)"), std::string::npos) << grew;
+}
+
+TEST(Coupling, AMotionTheModelRejectsStopsNamingTheStatusAndTheDivergence) {
+    // Tsurumi well above its flutter speed (160 m/s): the rotation grows past a turn.
+    const std::vector<aero::SectionParameters> p{tsurumi_at(300.0)};
+    structure::InProcessLoads loads(p);
+    structure::OscillatorState x;
+    x.alpha = 0.01;
+    const std::string message =
+        stop_message([&] { structure::run_coupled({tsurumi_like()}, {0.0}, {x}, loads, settings_for(p, 20000)); });
+    for (const char* words : {"section 1 flagged its load invalid: implausible input", "(16)",
+                              "Likeliest cause: a diverging response", "from 0.01 rad at the start",
+                              "The largest part of the last committed load: self-excited"}) {
+        EXPECT_NE(message.find(words), std::string::npos) << words << "\n" << message;
+    }
 }

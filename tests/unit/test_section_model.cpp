@@ -315,6 +315,36 @@ TEST(SectionModel, SteadyInitialHistoryHasNoStartUpTransient) {
     }
 }
 
+TEST(SectionModel, AHeldFirstSampleIsTheSteadyStartWhateverTheParameters) {
+    // SectionInput::held (MOTION_HELD_START): the first sample held since ever, on a model whose
+    // parameters say rest: the same state and loads, bit for bit, as a model that says steady;
+    // after the first sample the flag changes nothing.
+    for (auto scheme : {aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum}) {
+        auto p = akashi_section();
+        p.scheme = scheme;
+        p.thesis.step = 2.0 * p.mean_wind_speed * 0.01 / p.deck.width;
+        const aero::SectionModel rest(p);
+        p.initial_history = aero::InitialHistory::steady;
+        const aero::SectionModel steady(p);
+        auto a = rest.initial_state(), b = steady.initial_state(), c = rest.initial_state();
+        for (int n = 0; n < 200; ++n) {
+            aero::SectionInput in;
+            in.time = 0.01 * n;
+            in.alpha = 0.02 * std::cos(0.3 * n);
+            in.hdot = 0.1 * std::sin(0.2 * n);
+            in.w = 0.5;
+            aero::SectionInput held = in;
+            held.held = true;  // on every sample: only the first one's counts
+            const auto la = rest.step(a, held), lb = steady.step(b, in), lc = rest.step(c, in);
+            ASSERT_TRUE(test_support::same_bits(la.total, lb.total)) << "n = " << n;
+            ASSERT_TRUE(test_support::same_bits(a, b)) << "n = " << n;
+            if (n == 0) {
+                EXPECT_GT(std::abs(lc.total.lift - la.total.lift), 0.1 * std::abs(la.total.lift));  // rest does jump
+            }
+        }
+    }
+}
+
 TEST(SectionModel, ImplausibleInputsAndVanishingStepsAreRejectedAndLeaveStateClean) {
     // Found by the fuzz target: alpha = -1.8e306 rad was accepted and later loads became inf; a
     // step of 5e-324 s made the quadratic weights 0 * inf.

@@ -76,6 +76,9 @@ struct SectionInput {
     // fallback).  The steps whose quadratic input would reach this sample (this one and the next
     // two) are integrated with linear input, which a jump cannot make overshoot.
     bool discontinuous = false;
+    // First sample only (ignored after): this input has been held since ever, the steady start
+    // whatever initial_history says (a structure released from a displacement, MOTION_HELD_START).
+    bool held = false;
 };
 
 struct LoadVector {

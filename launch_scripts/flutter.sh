@@ -4,15 +4,19 @@
 # windloads-solver with implicit coupling) whose free-decay damping crosses zero at the onset.
 # Plots the response histories and the damping against wind speed (PNG) and prints both speeds.
 #
-# Usage: launch_scripts/flutter.sh [--deck NAME | --span FILE] [--structure FILE] [--factors LIST]
-#                                  [--seconds S] [--out DIR] [--domain N]
-#   --deck NAME        deck in config/decks (default tsurumi): one section
+# Usage: launch_scripts/flutter.sh [--deck NAME|FILE | --span FILE] [--structure FILE] [--factors LIST]
+#                                  [--seconds S] [--initial-history steady|rest] [--out DIR] [--domain N]
+#   --deck NAME|FILE   a deck in config/decks, or a deck file (default tsurumi): one section
 #   --span FILE        instead: a span (its sections' speeds all scaled), e.g. config/spans/akashi_8.yaml
 #                      with --structure config/structures/akashi_span_modes.yaml
 #   --structure FILE   section oscillator or modes (default config/structures/tsurumi_section.yaml)
 #   --factors LIST     speeds as fractions of the frequency-domain flutter speed
 #                      (default 0.9,0.95,0.98,1.02,1.05,1.1)
 #   --seconds S        simulated time per speed (default 70)
+#   --initial-history H  steady (default: the structure, released from its initial displacement,
+#                      has been held there; the sections start from the matching steady history)
+#                      or rest (the displacement is a step input: with a deck fitted with fast lags,
+#                      Phi(0) ~ -1e8, the run stops at once, saying why); windloads-solver's option
 #   --out DIR          (default out/flutter)
 #   --domain N         DDS domain id (default 0)
 set -euo pipefail
@@ -24,6 +28,7 @@ span_file=""
 structure="$here/config/structures/tsurumi_section.yaml"
 factors="0.9,0.95,0.98,1.02,1.05,1.1"
 seconds=70
+initial_history=steady
 out=""
 domain=0
 while (($#)); do
@@ -33,12 +38,14 @@ while (($#)); do
     --structure) structure="$2"; shift 2 ;;
     --factors) factors="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
+    --initial-history) initial_history="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
-    -h|--help) windloads_help 17; exit 0 ;;
+    -h|--help) windloads_help 21; exit 0 ;;
     *) echo "flutter.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+[[ "$initial_history" == steady || "$initial_history" == rest ]] || { echo "flutter.sh: --initial-history: expected steady or rest" >&2; exit 2; }
 windloads_prepare
 out="${out:-$out_root/flutter}"
 mkdir -p "$out"
@@ -46,7 +53,10 @@ if [[ -n "$span_file" ]]; then
   span_file="$(cd "$(dirname "$span_file")" && pwd)/$(basename "$span_file")"
   fd_source=(--span "$span_file")
 else
-  fd_source=(--deck "$deck")
+  # A deck file of one's own, or a shipped deck by name.
+  if [[ -f "$deck" ]]; then deck_file="$(cd "$(dirname "$deck")" && pwd)/$(basename "$deck")"; else deck_file="$here/config/decks/$deck.yaml"; fi
+  [[ -f "$deck_file" ]] || { echo "flutter.sh: --deck: no deck file $deck, nor config/decks/$deck.yaml" >&2; exit 2; }
+  fd_source=(--deck "$deck_file")
 fi
 "$bin/windloads-flutter" "${fd_source[@]}" --structure "$structure" --speed-min 5 --speed-max 400 --table 0 \
   --csv "$out/frequency_domain.csv" | tee "$out/frequency_domain.txt"
@@ -91,13 +101,18 @@ time_step: 0.01
 steps: $steps
 motion: {kind: harmonic, amplitude: 0, frequency_hz: 1}
 sections:
-  - {id: 1, y: 0, deck: $deck, influence_length: 1, mean_wind_speed: $U}
+  - {id: 1, y: 0, deck: $deck_file, influence_length: 1, mean_wind_speed: $U}
 YAML
-    sed -i "s|deck: $deck,|deck: $here/config/decks/$deck.yaml,|" "$run/span.yaml"
   fi
+  # (A deck's warnings were given once above, by windloads-flutter; the logs keep them.)
   # shellcheck disable=SC2086  # $initial is a word list by design
   WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$run/span.yaml" --out "$run" \
-    --solver "--structure $structure --coupling implicit $initial --out $run/response.csv" | grep "windloads-solver:" || true
+    --solver "--structure $structure --coupling implicit $initial --initial-history $initial_history --out $run/response.csv" \
+    2> >(grep -v '^windloads: warning:' >&2) | grep "windloads-solver:" || true
+  if grep -q "windloads-solver: stopped" "$run/logs/solver.log"; then
+    echo "flutter.sh: the time-domain run at U = $U m/s stopped (its log: $run/logs/solver.log); no damping to measure" >&2
+    exit 1
+  fi
   d=$("$bin/windloads-flutter" --decay "$run/response.csv" --column "$column")
   damping=$(sed -n 's/.*damping=\([^ ]*\).*/\1/p' <<<"$d")
   frequency=$(sed -n 's/.*frequency=\([^ ]*\).*/\1/p' <<<"$d")

@@ -84,7 +84,7 @@ trap cleanup EXIT
 trap 'echo "span.sh: interrupted, stopping every node" >&2; cleanup; exit 130' INT TERM
 
 sections=$("$bin/windloads-motion" --span "$span" --list-sections)
-gust_source=$("$bin/windloads-motion" --span "$span" --gust-source)
+gust_source=$("$bin/windloads-motion" --span "$span" --gust-source 2> >(grep -v '^windloads: warning:' >&2))  # warned above
 echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
 record_pid=""
 if [[ -z "$solver" ]]; then

@@ -312,3 +312,75 @@ TEST(CouplingNetwork, AHeldStartOverDdsIsTheSteadyStartAndEqualsTheInProcessRun)
     client.finish();
     EXPECT_TRUE(Process::exited_with(section.wait(30), 0)) << section.log();
 }
+
+namespace {
+// The onset of a flutter.sh sweep from its files: the damping's zero crossing against the
+// frequency-domain flutter speed.
+struct Sweep {
+    double flutter_speed = 0.0;
+    std::vector<std::pair<double, double>> damping;  // (U, damping)
+};
+
+Sweep read_sweep(const fs::path& dir) {
+    Sweep s;
+    std::istringstream fd(test_support::read_text((dir / "frequency_domain.txt").string()));
+    for (std::string line; std::getline(fd, line);) {
+        if (line.rfind("flutter_speed=", 0) == 0) s.flutter_speed = std::stod(line.substr(14));
+    }
+    std::istringstream td(test_support::read_text((dir / "time_domain.csv").string()));
+    std::string line;
+    std::getline(td, line);  // speed,damping,frequency
+    while (std::getline(td, line)) {
+        const auto comma = line.find(',');
+        s.damping.emplace_back(std::stod(line.substr(0, comma)), std::stod(line.substr(comma + 1)));
+    }
+    return s;
+}
+}  // namespace
+
+// Issue 14: a deck fitted (windloads-fit, no bound) to Theodorsen's plate with its apparent-mass
+// terms up to K = 8 has fast lags (moment_alpha Phi(0) ~ -3.4e8).  The coupled sweep over DDS
+// (flutter.sh, the structure released from a 0.01 rad twist) starts held and finds the
+// frequency-domain onset within 2%; started from rest it stops at the first step, saying why.
+TEST(CouplingNetwork, AFittedDeckWithFastLagsGivesTheFrequencyDomainOnsetAndFromRestSaysWhy) {
+    CoupledRun r("fast_lags", 122, {{"tsurumi", 100.0}}, 10);
+    const std::string fragment = (r.dir / "plate.yaml").string();
+    Process fit({kBin + "/windloads-fit", "--derivatives", kConfig + "/flutter/flat_plate_theodorsen.csv", "--width", "38",
+                 "--lift-slope", "-6.283185307179586", "--moment-slope", "1.5707963267948966", "--terms", "4", "--out", fragment},
+                r.log("fit"));
+    ASSERT_TRUE(Process::exited_with(fit.wait(300), 0)) << fit.log();
+    std::ofstream(fragment, std::ios::app) << "static_coefficients:\n  assumption: thin-airfoil theory\n  valid_range_deg: [-6, 6]\n"
+                                           << "  polynomial: {drag: [0.0], lift: [0, -6.283185307179586], moment: [0, 1.5707963267948966]}\n";
+    const auto deck = config::load_deck_file(fragment);
+    ASSERT_GT(std::abs(deck.moment_alpha.initial_value()), 1e4) << "the unbounded fit no longer makes fast lags";
+
+    setenv("WINDLOADS_SKIP_SETUP", "1", 1);
+    setenv("WINDLOADS_BIN", kBin.c_str(), 1);
+    const std::string script = std::string(WINDLOADS_SOURCE_DIR) + "/launch_scripts/flutter.sh";
+    const fs::path held = r.dir / "held";
+    Process sweep({"/bin/bash", script, "--deck", fragment, "--factors", "0.97,1.03", "--seconds", "70", "--domain", "122",
+                   "--out", held.string()},
+                  r.log("sweep"), true);
+    ASSERT_TRUE(Process::exited_with(sweep.wait(600), 0)) << sweep.log();
+    EXPECT_NE(sweep.log().find("plate.yaml:"), std::string::npos) << sweep.log();
+    EXPECT_NE(sweep.log().find("indicial_functions.moment_alpha: ill-conditioned: Phi(0) = 1 - sum a_j = "), std::string::npos)
+        << sweep.log();
+    const auto s = read_sweep(held);
+    ASSERT_GT(s.flutter_speed, 0.0) << sweep.log();
+    ASSERT_EQ(s.damping.size(), 2u) << sweep.log();
+    ASSERT_GT(s.damping[0].second, 0.0) << sweep.log();
+    ASSERT_LT(s.damping[1].second, 0.0) << sweep.log();
+    const auto [u0, z0] = s.damping[0];
+    const auto [u1, z1] = s.damping[1];
+    const double onset = u0 + (u1 - u0) * z0 / (z0 - z1);
+    EXPECT_NEAR(onset / s.flutter_speed, 1.0, 0.02) << "time domain " << onset << " m/s, frequency domain " << s.flutter_speed;
+
+    Process from_rest({"/bin/bash", script, "--deck", fragment, "--factors", "0.97", "--domain", "123", "--initial-history", "rest",
+                       "--out", (r.dir / "rest").string()},
+                      r.log("rest"), true);
+    ASSERT_TRUE(Process::exited_with(from_rest.wait(300), 1)) << from_rest.log();
+    for (const char* words : {"step 0: section 1: implausible load: self-excited moment", "moment_alpha Phi(0) = -",
+                              "started from rest", "flutter.sh: the time-domain run at U = "}) {
+        EXPECT_NE(from_rest.log().find(words), std::string::npos) << words << "\n" << from_rest.log();
+    }
+}

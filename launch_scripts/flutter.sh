@@ -16,7 +16,9 @@
 #   --initial-history H  steady (default: the structure, released from its initial displacement,
 #                      has been held there; the sections start from the matching steady history)
 #                      or rest (the displacement is a step input: with a deck fitted with fast lags,
-#                      Phi(0) ~ -1e8, the run stops at once, saying why); windloads-solver's option
+#                      Phi(0) ~ -1e8, the run stops at once, saying why, and so does the sweep);
+#                      windloads-solver's option.  A run that stops later (a diverging flutter)
+#                      gives its damping from the steps before it
 #   --out DIR          (default out/flutter)
 #   --domain N         DDS domain id (default 0)
 set -euo pipefail
@@ -41,7 +43,7 @@ while (($#)); do
     --initial-history) initial_history="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
-    -h|--help) windloads_help 21; exit 0 ;;
+    -h|--help) windloads_help 23; exit 0 ;;
     *) echo "flutter.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -109,11 +111,13 @@ YAML
   WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$run/span.yaml" --out "$run" \
     --solver "--structure $structure --coupling implicit $initial --initial-history $initial_history --out $run/response.csv" \
     2> >(grep -v '^windloads: warning:' >&2) | grep "windloads-solver:" || true
-  if grep -q "windloads-solver: stopped" "$run/logs/solver.log"; then
-    echo "flutter.sh: the time-domain run at U = $U m/s stopped (its log: $run/logs/solver.log); no damping to measure" >&2
+  # A run that stopped (a diverging flutter past the model's bounds) gives its damping from the
+  # steps before; one with too few of them to measure ends the sweep, naming why.
+  if ! d=$("$bin/windloads-flutter" --decay "$run/response.csv" --column "$column" 2>&1); then
+    echo "flutter.sh: no damping from the run at U = $U m/s: $d" >&2
+    grep -q "windloads-solver: stopped" "$run/logs/solver.log" && echo "flutter.sh: the run stopped: see $run/logs/solver.log" >&2
     exit 1
   fi
-  d=$("$bin/windloads-flutter" --decay "$run/response.csv" --column "$column")
   damping=$(sed -n 's/.*damping=\([^ ]*\).*/\1/p' <<<"$d")
   frequency=$(sed -n 's/.*frequency=\([^ ]*\).*/\1/p' <<<"$d")
   echo "U = $U m/s: damping $damping, frequency $frequency Hz"

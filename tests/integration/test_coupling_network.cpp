@@ -380,7 +380,7 @@ TEST(CouplingNetwork, AFittedDeckWithFastLagsGivesTheFrequencyDomainOnsetAndFrom
                       r.log("rest"), true);
     ASSERT_TRUE(Process::exited_with(from_rest.wait(300), 1)) << from_rest.log();
     for (const char* words : {"step 0: section 1: implausible load: self-excited moment", "moment_alpha Phi(0) = -",
-                              "started from rest", "flutter.sh: the time-domain run at U = "}) {
+                              "started from rest", "flutter.sh: no damping from the run at U = ", "flutter.sh: the run stopped: see "}) {
         EXPECT_NE(from_rest.log().find(words), std::string::npos) << words << "\n" << from_rest.log();
     }
 }

@@ -23,11 +23,12 @@ const char* kUsage = R"(Usage: windloads-record --span FILE --out DIR [options]
 
 Subscribes to the Load topic and writes one CSV per section, DIR/section_<id>.csv, with a header
 giving units and the sign convention. Checks that no step is missing or duplicated and prints a
-summary at the end. Only committed loads are recorded (explicit steps and commits; trials are
-not); after a rollback the steps committed again are recorded again, not counted as duplicates.
-Loads flagged invalid (non-finite input) are written too, with their status, but do not count
-as the step's load; a rollback is written as a row with iteration -2. Ends when the motion source
-has finished and every step it sent is recorded (or 5 s after it finished), or on SIGINT/SIGTERM.
+summary at the end. Only committed loads are recorded (explicit steps, commits and a solver's
+held start, iteration -3; trials are not); after a rollback the steps committed again are
+recorded again, not counted as duplicates. Loads flagged invalid (non-finite input) are written
+too, with their status, but do not count as the step's load; a rollback is written as a row with
+iteration -2. Ends when the motion source has finished and every step it sent is recorded (or 5 s
+after it finished), or on SIGINT/SIGTERM.
 A load equal bit for bit to the section's last row is that load sent again (after a section's
 restart) and is not written twice.
 

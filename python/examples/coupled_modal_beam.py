@@ -122,7 +122,10 @@ class InProcessLoads:
 def run(beam, loads, steps, dt, q0, tolerance=1e-10, max_iterations=30):
     """The coupled history: time, iterations, q (steps, modes), the committed loads (steps, n, 3)."""
     q, qdot = np.array(q0, dtype=float), np.zeros(len(q0))
-    f = loads.exchange(0, 0, 0.0, beam.motions(q, qdot))  # step 0: explicit, committed at once
+    # Step 0: explicit, committed at once, from rest on both sides (the in-process models of
+    # SectionModel.from_span start as the span says).  windloads-solver would send a displaced
+    # start as a held start, Client.HELD_START (the steady history; docs/guide/coupling.md).
+    f = loads.exchange(0, 0, 0.0, beam.motions(q, qdot))
     qddot = beam.accelerations(q, qdot, beam.forces(f))
     history = {"time": [0.0], "iterations": [1], "q": [q], "loads": [f]}
     for n in range(1, steps):

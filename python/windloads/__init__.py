@@ -23,7 +23,8 @@ u, w [m/s]; loads per unit span: drag, lift [N/m], moment [N m/m]; nodal loads [
 Contents: Deck, IndicialFunction, SectionModel (step, trial, run, state, restore), Loads,
 Span, fit_indicial_functions, fit_indicial_function, turbulence, flutter, aeroelastic_modes,
 Client (a structural solver's side of a span over DDS), status (the status bits), and the
-exceptions ConfigError (a ValueError) and ClientTimeout (a TimeoutError).  The guide is
+exceptions ConfigError (a ValueError) and ClientTimeout (a TimeoutError), and the warning
+ConfigWarning (an ill-conditioned deck, through Python's warnings).  The guide is
 docs/guide/python.md.
 """
 
@@ -31,7 +32,7 @@ import numpy as np
 
 from . import _core
 from . import _results
-from ._errors import ClientTimeout, ConfigError
+from ._errors import ClientTimeout, ConfigError, ConfigWarning
 from ._results import FlutterPoint, FunctionFit, LoadVector, Loads, Turbulence
 
 __version__ = _core.__version__
@@ -144,7 +145,8 @@ class SectionModel(_core.SectionModel):
         return out
 
 
-def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope=None, terms=0, *, k=None):
+def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope=None, terms=0, *, k=None,
+                           max_rate=None, max_phi0=None, max_weight=None):
     """Fits a deck's four self-excited indicial functions to flutter derivatives: the
     windloads-fit engine (fit::fit_deck, Levenberg-Marquardt from several starting points).
 
@@ -158,6 +160,11 @@ def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope
     - lift_slope C_L', moment_slope C_M' [1/rad] (non-zero; Akashi -1.192, 0.307).
     - terms: 1..4 exponential terms per function, or 0 to choose per function by Schwarz's
       criterion (windloads-fit --terms auto).
+    - max_rate, max_phi0, max_weight (keyword only; None: no bound): a bounded fit, as
+      windloads-fit --max-rate, --max-phi0, --max-weight: every b_j <= max_rate, |Phi(0)| =
+      |1 - sum a_j| <= max_phi0, every |a_j| <= max_weight (not with max_phi0).  Derivatives
+      measured up to a high K (apparent-mass terms) otherwise give fast lags with a huge Phi(0)
+      (FunctionFit.function.initial_value()); the bound's cost is the larger rms.
 
     Returns a dict {lift_alpha, lift_heave, moment_alpha, moment_heave} of FunctionFit (a, b,
     terms, rms, max_abs, rss, bic, function).  ValueError for bad arrays (naming them) or
@@ -170,18 +177,20 @@ def fit_indicial_functions(K=None, H=None, A=None, lift_slope=None, moment_slope
     if k is None:
         K = _core._vector(K, "K")
         k = K / 2.0  # exact: the C++ engine takes the half-chord k
-    fits = _core._fit_deck(k, H, A, float(lift_slope), float(moment_slope), int(terms))
+    fits = _core._fit_deck(k, H, A, float(lift_slope), float(moment_slope), int(terms), max_rate=max_rate, max_phi0=max_phi0,
+                           max_weight=max_weight)
     return {name: FunctionFit(f) for name, f in fits.items()}
 
 
-def fit_indicial_function(k, T, terms=0):
+def fit_indicial_function(k, T, terms=0, *, max_rate=None, max_phi0=None, max_weight=None):
     """Fits one indicial function Phi(s) = 1 - sum a_j exp(-b_j s) to a complex frequency
     response T at the HALF-CHORD reduced frequencies k = omega B / (2U) (T(k) = 1 - sum a_j i k /
     (b_j + i k), as IndicialFunction.frequency_response and Deck.transfer_functions give it).
 
-    terms: 1..4, or 0 to choose 1..4 by Schwarz's criterion.  Returns a FunctionFit.
+    terms: 1..4, or 0 to choose 1..4 by Schwarz's criterion.  max_rate, max_phi0, max_weight:
+    bounds as in fit_indicial_functions.  Returns a FunctionFit.
     """
-    return FunctionFit(_core._fit_function(k, T, int(terms)))
+    return FunctionFit(_core._fit_function(k, T, int(terms), max_rate=max_rate, max_phi0=max_phi0, max_weight=max_weight))
 
 
 def turbulence(span, wind=None, duration=None, start_time=0.0):
@@ -231,5 +240,5 @@ def aeroelastic_modes(structure, speeds, deck=None, span=None, air_density=None)
 __all__ = [
     "Deck", "IndicialFunction", "SectionModel", "SectionState", "Loads", "LoadVector", "Span", "SpanSection",
     "fit_indicial_functions", "fit_indicial_function", "FunctionFit", "turbulence", "Turbulence", "flutter",
-    "aeroelastic_modes", "FlutterPoint", "Client", "status", "ConfigError", "ClientTimeout",
+    "aeroelastic_modes", "FlutterPoint", "Client", "status", "ConfigError", "ConfigWarning", "ClientTimeout",
 ]

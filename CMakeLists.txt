@@ -103,6 +103,7 @@ windloads_public_library(windloads_aero aero
   src/aero/section_model.cpp
   src/aero/flutter_derivatives.cpp
   src/aero/thin_airfoil.cpp
+  src/aero/transfer_functions.cpp
   src/aero/state_codec.cpp)
 
 # Turbulence: spectra, coherence, streamed spectral-representation synthesis (pure).

@@ -184,8 +184,10 @@ SectionLoads SectionModel::assemble(const SectionInput& in, const std::array<dou
     SectionLoads loads;
 
     loads.quasi_static = {qB * c.drag, qB * c.lift, qBB * c.moment};
-    loads.self_excited = {0.0, qB * p_.deck.lift_slope * (r[lift_from_alpha] + r[lift_from_heave]),
-                          qBB * p_.deck.moment_slope * (r[moment_from_alpha] + r[moment_from_heave])};
+    if (p_.self_excited) {
+        loads.self_excited = {0.0, qB * p_.deck.lift_slope * (r[lift_from_alpha] + r[lift_from_heave]),
+                              qBB * p_.deck.moment_slope * (r[moment_from_alpha] + r[moment_from_heave])};
+    }
     loads.buffeting = {0.0, qB * p_.deck.lift_slope * r[lift_from_gust],
                        qBB * p_.deck.moment_slope * r[moment_from_gust]};
     if (p_.along_wind_gust_terms) {

@@ -24,6 +24,8 @@ std::complex<double> sears(double k) {
     return (j0 - i * j1) * theodorsen(k) + i * j1;
 }
 
+std::complex<double> sears_leading_edge(double k) { return sears(k) * std::polar(1.0, -k); }
+
 IndicialFunction wagner_jones() { return IndicialFunction({{0.165, 0.0455}, {0.335, 0.3}}); }
 
 IndicialFunction kussner() { return IndicialFunction({{0.5, 0.13}, {0.5, 1.0}}); }

@@ -138,6 +138,7 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
                                    : aero::GustAdmittance::wagner_type;
         span.along_wind_gust_terms = optional_bool(m, "along_wind_gust_terms", true);
         span.vertical_gust_drag_terms = optional_bool(m, "vertical_gust_drag_terms", true);
+        span.self_excited = optional_bool(m, "self_excited", true);
         span.scheme = m.choice("memory", {"exact", "thesis"}, "exact") == "thesis" ? aero::MemoryScheme::thesis_sum
                                                                                 : aero::MemoryScheme::exact;
         span.interpolation = m.choice("interpolation", {"quadratic", "linear"}, "quadratic") == "linear"
@@ -219,6 +220,7 @@ aero::SectionParameters section_parameters(const SpanConfig& span, const Section
     p.gust_admittance = span.gust_admittance;
     p.along_wind_gust_terms = span.along_wind_gust_terms;
     p.vertical_gust_drag_terms = span.vertical_gust_drag_terms;
+    p.self_excited = span.self_excited;
     p.scheme = span.scheme;
     p.interpolation = span.interpolation;
     p.initial_history = span.initial_history;

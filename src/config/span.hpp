@@ -71,6 +71,7 @@ struct SpanConfig {
     aero::GustAdmittance gust_admittance = aero::GustAdmittance::wagner_type;
     bool along_wind_gust_terms = true;
     bool vertical_gust_drag_terms = true;
+    bool self_excited = true;  // model.self_excited: false zeroes every section's self-excited loads
     aero::MemoryScheme scheme = aero::MemoryScheme::exact;
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;
     aero::InitialHistory initial_history = aero::InitialHistory::rest;

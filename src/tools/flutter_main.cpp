@@ -89,6 +89,10 @@ int run(int argc, char** argv) {
     double width = 0.0;  // of the first section's deck, for the reduced frequency printed
     if (args.has("--span")) {
         const auto span = config::load_span(args.value("--span"));
+        if (!span.self_excited) {
+            throw cli::UsageError(span.file + ": model.self_excited is false: without self-excited loads the span has no "
+                                              "aeroelastic modes and no flutter");
+        }
         system.structure = config::span_structure(structure_file, span);
         for (const auto& sec : span.sections) {
             system.decks.push_back(sec.deck);

@@ -7,13 +7,25 @@
 
 #include <Eigen/Dense>
 
+#include "windloads/aero/transfer_functions.hpp"
+
 namespace windloads::tools {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 }
 
-const char* name(ForcedInput input) { return input == ForcedInput::alpha ? "alpha" : "heave"; }
+const char* name(ForcedInput input) {
+    switch (input) {
+        case ForcedInput::alpha: return "alpha";
+        case ForcedInput::heave: return "heave";
+        case ForcedInput::gust_w: return "w";
+        case ForcedInput::gust_u: return "u";
+    }
+    return "?";
+}
+
+bool is_gust(ForcedInput input) { return input == ForcedInput::gust_w || input == ForcedInput::gust_u; }
 
 const char* name(aero::MemoryScheme scheme) { return scheme == aero::MemoryScheme::exact ? "exact" : "thesis"; }
 
@@ -47,7 +59,16 @@ HarmonicFit thesis_maximum_estimate(const std::vector<double>& s, const std::vec
     return {y[best], phase, 0.0};
 }
 
-std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k) {
+std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k,
+                                        aero::GustAdmittance admittance) {
+    if (is_gust(input)) {
+        aero::SectionParameters p;
+        p.deck = deck;
+        p.gust_admittance = admittance;
+        const auto chi = aero::gust_transfer(p, k);
+        if (input == ForcedInput::gust_w) return lift ? chi.lift_w : chi.moment_w;
+        return lift ? chi.lift_u : chi.moment_u;
+    }
     if (input == ForcedInput::alpha) {
         return lift ? deck.lift_slope * deck.lift_alpha.frequency_response(k)
                     : deck.moment_slope * deck.moment_alpha.frequency_response(k);
@@ -62,6 +83,7 @@ aero::SectionParameters case_parameters(const ForcedOscillationCase& c) {
     p.deck = c.deck;
     p.mean_wind_speed = c.mean_wind_speed;
     p.air_density = c.air_density;
+    p.gust_admittance = c.gust_admittance;
     p.scheme = c.scheme;
     p.interpolation = c.interpolation;
     p.thesis.step = c.step;
@@ -75,9 +97,17 @@ ForcedOscillationPlan plan_forced_oscillation(const ForcedOscillationCase& c) {
     if (!(k > 0.0) || !(c.step > 0.0)) throw std::invalid_argument("forced oscillation needs k > 0 and ds > 0");
     // Slowest decaying term among the functions this input drives (b = 0 terms have no memory).
     double slowest = std::numeric_limits<double>::infinity();
-    for (const auto* f : c.input == ForcedInput::alpha
-                             ? std::vector<const aero::IndicialFunction*>{&c.deck.lift_alpha, &c.deck.moment_alpha}
-                             : std::vector<const aero::IndicialFunction*>{&c.deck.lift_heave, &c.deck.moment_heave}) {
+    std::vector<const aero::IndicialFunction*> driven;
+    if (c.input == ForcedInput::alpha) {
+        driven = {&c.deck.lift_alpha, &c.deck.moment_alpha};
+    } else if (c.input == ForcedInput::heave) {
+        driven = {&c.deck.lift_heave, &c.deck.moment_heave};
+    } else if (c.input == ForcedInput::gust_w) {  // the functions the model puts w/U through
+        const bool kussner = c.gust_admittance == aero::GustAdmittance::kussner_type && c.deck.lift_gust && c.deck.moment_gust;
+        driven = kussner ? std::vector<const aero::IndicialFunction*>{&*c.deck.lift_gust, &*c.deck.moment_gust}
+                         : std::vector<const aero::IndicialFunction*>{&c.deck.lift_heave, &c.deck.moment_heave};
+    }  // u: quasi-steady, no memory
+    for (const auto* f : driven) {
         for (int j = 0; j < f->term_count(); ++j) {
             if (f->term(j).b > 0.0) slowest = std::min(slowest, f->term(j).b);
         }
@@ -121,8 +151,8 @@ ForcedOscillationResult analyse_forced_oscillation(const ForcedOscillationCase& 
     result.moment = fit_harmonic(tail(s_all), tail(moment_all), k);
     result.lift_by_maximum = thesis_maximum_estimate(s_all, lift_all, k, c.step);
     result.moment_by_maximum = thesis_maximum_estimate(s_all, moment_all, k, c.step);
-    result.lift_reference = reference_response(c.deck, c.input, true, k);
-    result.moment_reference = reference_response(c.deck, c.input, false, k);
+    result.lift_reference = reference_response(c.deck, c.input, true, k, c.gust_admittance);
+    result.moment_reference = reference_response(c.deck, c.input, false, k, c.gust_admittance);
     return result;
 }
 
@@ -143,13 +173,18 @@ ForcedOscillationResult run_forced_oscillation(const ForcedOscillationCase& c, d
         if (c.input == ForcedInput::alpha) {
             in.alpha = std::cos(k * s);
             in.alphadot = -k * (2.0 * U / B) * std::sin(k * s);
-        } else {
+        } else if (c.input == ForcedInput::heave) {
             in.hdot = U * (2.0 / B) * std::cos(k * s);  // z'(s) = cos(k s)
+        } else if (c.input == ForcedInput::gust_w) {
+            in.w = U * std::cos(k * s);  // w/U = cos(k s), the deck held still
+        } else {
+            in.u = U * std::cos(k * s);
         }
         const auto loads = model.step(state, in);
         if (!loads.valid()) throw std::runtime_error("forced oscillation: the model rejected step " + std::to_string(n));
-        lift.push_back(loads.self_excited.lift);
-        moment.push_back(loads.self_excited.moment);
+        const auto& part = is_gust(c.input) ? loads.buffeting : loads.self_excited;
+        lift.push_back(part.lift);
+        moment.push_back(part.moment);
     }
     return analyse_forced_oscillation(c, lift, moment, model.dynamic_pressure(), history_length);
 }

@@ -1,6 +1,8 @@
 // The thesis' chapter VII experiment in-process: forced alpha(s) = cos(k s) or z'(s) = cos(k s)
 // (so hdot/U = (2/B) cos(k s)), self-excited forces only; amplitude and phase of L/(qB) and
 // M/(qB^2) by a least-squares fit of a cos + b sin + c over whole periods after the transient.
+// The same for a harmonic gust, w/U = cos(k s) or u/U = cos(k s) on a deck held still: the
+// buffeting loads only, against the gust transfer functions (transfer_functions.hpp).
 #pragma once
 
 #include <complex>
@@ -11,7 +13,8 @@
 
 namespace windloads::tools {
 
-enum class ForcedInput { alpha, heave };
+enum class ForcedInput { alpha, heave, gust_w, gust_u };  // names alpha, heave, w, u
+bool is_gust(ForcedInput input);
 const char* name(ForcedInput input);
 const char* name(aero::MemoryScheme scheme);
 const char* name(aero::InputInterpolation interpolation);
@@ -33,12 +36,13 @@ struct ForcedOscillationCase {
     aero::InputInterpolation interpolation = aero::InputInterpolation::quadratic;  // exact scheme
     double thesis_memory_length = 20.0;  // s_L, thesis scheme only (+infinity: the whole history)
     aero::ThesisPairing thesis_pairing = aero::ThesisPairing::program;  // thesis scheme only
+    aero::GustAdmittance gust_admittance = aero::GustAdmittance::wagner_type;  // gust inputs
     double mean_wind_speed = 20.0;       // U [m/s] (thesis VII.a)
     double air_density = 1.2;            // thesis' listing
 };
 
 struct HistoryPoint {
-    double s, input, lift, moment;  // lift [N/m], moment [N m/m], self-excited
+    double s, input, lift, moment;  // lift [N/m], moment [N m/m], self-excited (buffeting for a gust)
 };
 
 // The thesis' own measurement (its 3rd appendix, b): the largest value after row 1500 (s >= 15)
@@ -50,13 +54,15 @@ HarmonicFit thesis_maximum_estimate(const std::vector<double>& s, const std::vec
 struct ForcedOscillationResult {
     HarmonicFit lift, moment;                       // of L/(qB) and M/(qB^2)
     HarmonicFit lift_by_maximum, moment_by_maximum;  // the same, measured as the thesis did
-    std::complex<double> lift_reference, moment_reference;  // C T(k) (times 2/B for heave)
+    std::complex<double> lift_reference, moment_reference;  // C T(k) (times 2/B for heave); chi(k) for a gust
     double transient = 0.0;                         // s at which the fit window starts
     std::vector<HistoryPoint> history;              // the first history_length of s, if asked
 };
 
-// Reference response of the case, from T(k) of the deck's functions (MODEL.md).
-std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k);
+// Reference response of the case, from T(k) of the deck's functions (MODEL.md); for a gust the
+// gust transfer function chi_Lw, chi_Mw (or chi_Lu, chi_Mu) with that admittance, the coefficients at 0.
+std::complex<double> reference_response(const aero::DeckAerodynamics& deck, ForcedInput input, bool lift, double k,
+                                        aero::GustAdmittance admittance = aero::GustAdmittance::wagner_type);
 
 // The model parameters of the case.
 aero::SectionParameters case_parameters(const ForcedOscillationCase& c);
@@ -71,7 +77,7 @@ struct ForcedOscillationPlan {
 };
 ForcedOscillationPlan plan_forced_oscillation(const ForcedOscillationCase& c);
 
-// Amplitude and phase from the self-excited lift and moment [N/m, N m/m] of steps 0..total-1
+// Amplitude and phase from the self-excited (gust: buffeting) lift and moment [N/m, N m/m] of steps 0..total-1
 // (step n at s = n ds), wherever they were computed: in-process or recorded from the network.
 ForcedOscillationResult analyse_forced_oscillation(const ForcedOscillationCase& c, const std::vector<double>& lift,
                                                    const std::vector<double>& moment, double dynamic_pressure,

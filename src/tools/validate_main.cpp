@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "cli/args.hpp"
+#include "windloads/aero/thin_airfoil.hpp"
 #include "windloads/config/deck_loader.hpp"
 #include "windloads/config/search_path.hpp"
 #include "tools/forced_oscillation.hpp"
@@ -32,13 +33,18 @@ const char* kUsage = R"(Usage: windloads-validate [options]
 Reproduces the thesis' chapter VII validation in-process: forced alpha(s) = cos(k s) or
 z'(s) = cos(k s), self-excited forces only; amplitude and phase of L/(qB) and M/(qB^2) by a
 least-squares fit over whole periods, against T(k) of the deck's indicial functions, printed
-beside the thesis' published numbers.
+beside the thesis' published numbers.  The gust transfer functions the same way: a harmonic gust
+w/U = cos(k s) or u/U = cos(k s) on the deck held still, the buffeting loads against chi(k)
+(transfer_functions.hpp); with Küssner-type admittance also against Sears' function.
 
 Options:
   --deck NAME|FILE      deck to validate (repeatable); a NAME is looked up in the current folder,
                         $WINDLOADS_CONFIG_PATH/decks and the shipped decks
                         (default: akashi and tsurumi)
-  --input LIST          alpha, heave or alpha,heave (default alpha,heave)
+  --input LIST          motion alpha, heave; gust w, u; any of them (default alpha,heave)
+  --gust-admittance A   for the gust inputs: wagner_type (w/U through Phi_Lh, Phi_Mh, the default)
+                        or kussner_type (through the deck's psi_Lw, psi_Mw: flat_plate has them);
+                        kussner_type also prints T_psi against Sears' function
   --k LIST              reduced frequencies k = omega B / (2U) (default 0.2,0.5,1)
   --ds X                dimensionless step ds = 2 U dt / B (default 0.01)
   --scheme LIST         exact, thesis or exact,thesis (default exact,thesis)
@@ -71,6 +77,7 @@ Exit status: 0 on success, 2 on a bad option or deck file.
 struct Options {
     std::vector<std::string> decks;
     std::vector<tools::ForcedInput> inputs{tools::ForcedInput::alpha, tools::ForcedInput::heave};
+    aero::GustAdmittance gust_admittance = aero::GustAdmittance::wagner_type;
     std::vector<double> ks{0.2, 0.5, 1.0};
     double ds = 0.01;
     std::vector<aero::MemoryScheme> schemes{aero::MemoryScheme::exact, aero::MemoryScheme::thesis_sum};
@@ -89,8 +96,14 @@ Options parse(const cli::Args& args) {
     Options o;
     o.decks = args.all("--deck");
     o.inputs.clear();
-    for (const auto& s : args.list("--input", {"alpha", "heave"}, {"alpha", "heave"})) {
-        o.inputs.push_back(s == "alpha" ? tools::ForcedInput::alpha : tools::ForcedInput::heave);
+    for (const auto& s : args.list("--input", {"alpha", "heave"}, {"alpha", "heave", "w", "u"})) {
+        o.inputs.push_back(s == "alpha"   ? tools::ForcedInput::alpha
+                           : s == "heave" ? tools::ForcedInput::heave
+                           : s == "w"     ? tools::ForcedInput::gust_w
+                                          : tools::ForcedInput::gust_u);
+    }
+    if (args.choice("--gust-admittance", {"wagner_type", "kussner_type"}, "wagner_type") == "kussner_type") {
+        o.gust_admittance = aero::GustAdmittance::kussner_type;
     }
     o.ks = args.positives("--k", o.ks);
     o.ds = args.positive("--ds", o.ds);
@@ -122,6 +135,9 @@ Options parse(const cli::Args& args) {
     if (!o.write_span.empty() && (o.ks.size() != 1 || o.schemes.size() != 1)) {
         throw cli::UsageError("--write-span needs exactly one --k and one --scheme");
     }
+    if (!o.write_span.empty() && std::any_of(o.inputs.begin(), o.inputs.end(), tools::is_gust)) {
+        throw cli::UsageError("--write-span forces motion only: the gust inputs w, u run in-process");
+    }
     return o;
 }
 
@@ -147,6 +163,7 @@ tools::ForcedOscillationCase make_case(const aero::DeckAerodynamics& deck, tools
     c.interpolation = o.interpolation;
     c.thesis_memory_length = o.memory_length;
     c.thesis_pairing = o.pairing;
+    c.gust_admittance = o.gust_admittance;
     return c;
 }
 
@@ -280,6 +297,34 @@ void print_reproduction(std::FILE* out, const std::vector<Row>& rows, const Opti
                      pub->not_reproduced ? ": " : "", pub->not_reproduced ? pub->not_reproduced : "");
     }
     if (cases > 0) std::fprintf(out, "%zu of %zu printed cases reproduced\n", reproduced, cases);
+}
+
+// Küssner's psi against Sears' function (MODEL.md "Thin flat plate"): the measured gust lift
+// T = (chi_Lw + C_D) / C_L' of each deck with psi functions beside T_psi(k) and Sears' S(k) referred
+// to the leading edge, where psi's gust front starts (thin_airfoil.hpp), and to mid-chord.
+void print_sears(std::FILE* out, const std::vector<NamedDeck>& decks, const std::vector<Row>& rows, const Options& o) {
+    if (o.gust_admittance != aero::GustAdmittance::kussner_type) return;
+    bool header = false;
+    for (const auto& d : decks) {
+        const double drag = d.deck.static_coefficients.at(0.0).drag;
+        for (const auto& r : rows) {
+            if (r.deck != d.key || r.input != std::string("w") || r.output != std::string("lift") || r.scheme != std::string("exact")) continue;
+            if (!header) {
+                std::fprintf(out, "\nGust lift of the Küssner-type admittance against Sears' function S(k) e^{-ik} (gust at the leading\n"
+                                  "edge, as psi counts it) and S(k) (mid-chord): T = (chi_Lw + C_D) / C_L', measured in the time domain.\n\n"
+                                  "%-10s %5s | %-15s | %-15s | %-15s | %-21s | %s\n",
+                             "deck", "k", "T measured", "T_psi(k)", "S(k) e^{-ik}", "T / S_LE: |.|-1, arg", "arg S(k)");
+                header = true;
+            }
+            const auto chi = std::polar(r.amplitude, r.phase);
+            const auto T = (chi + drag) / d.deck.lift_slope;
+            const auto psi = d.deck.lift_gust->frequency_response(r.k);
+            const auto sears = aero::sears_leading_edge(r.k);
+            std::fprintf(out, "%-10s %5g | %7.4f %7.4f | %7.4f %7.4f | %7.4f %7.4f | %+8.2f%% %+8.4f   | %7.4f\n", d.key.c_str(), r.k,
+                         std::abs(T), std::arg(T), std::abs(psi), std::arg(psi), std::abs(sears), std::arg(sears),
+                         100.0 * (std::abs(T) / std::abs(sears) - 1.0), wrap(std::arg(T) - std::arg(sears)), std::arg(aero::sears(r.k)));
+        }
+    }
 }
 
 // The thesis scheme's error against C T(k), taken apart by runs (--decompose).
@@ -488,12 +533,18 @@ RecordedRuns analyse_records(const Options& o) {
 
 int run(int argc, char** argv) {
     const cli::Args args(argc, argv, kUsage,
-                         {"--deck", "--input", "--k", "--ds", "--scheme", "--interpolation", "--memory-length",
+                         {"--deck", "--input", "--gust-admittance", "--k", "--ds", "--scheme", "--interpolation", "--memory-length",
                           "--thesis-pairing", "--csv", "--plots", "--write-span", "--domain", "--from-records"},
                          {"--decompose"});
     const Options o = parse(args);
     std::vector<NamedDeck> decks;
     for (const auto& d : o.decks) decks.push_back(load(d));
+    const bool gust_input = std::any_of(o.inputs.begin(), o.inputs.end(), tools::is_gust);
+    for (const auto& d : decks) {
+        if (gust_input && o.gust_admittance == aero::GustAdmittance::kussner_type && !(d.deck.lift_gust && d.deck.moment_gust)) {
+            throw cli::UsageError(d.path + ": --gust-admittance kussner_type needs the deck's gust_functions (lift_gust, moment_gust)");
+        }
+    }
     if (!o.write_span.empty()) {
         write_validation_span(decks, o);
         return 0;
@@ -511,6 +562,7 @@ int run(int argc, char** argv) {
     std::FILE* table = o.csv == "-" ? stderr : stdout;
     print_table(table, rows, o);
     print_reproduction(table, rows, o);
+    print_sears(table, decks, rows, o);
     if (o.csv == "-") {
         write_csv(std::cout, rows);
     } else if (!o.csv.empty()) {

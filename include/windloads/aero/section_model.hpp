@@ -57,6 +57,9 @@ struct SectionParameters {
     GustAdmittance gust_admittance = GustAdmittance::wagner_type;
     bool along_wind_gust_terms = true;     // the 2 C u/U terms
     bool vertical_gust_drag_terms = true;  // (C_D' + C_L) w/U in drag, -C_D w/U in lift
+    // false: the self-excited loads are 0 (buffeting without aerodynamic damping or stiffness,
+    // to see their share of a response); the memory still runs, so a state is the same either way.
+    bool self_excited = true;
     MemoryScheme scheme = MemoryScheme::exact;
     InputInterpolation interpolation = InputInterpolation::quadratic;  // exact scheme, exact_memory.hpp
     InitialHistory initial_history = InitialHistory::rest;

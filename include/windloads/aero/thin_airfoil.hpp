@@ -11,6 +11,11 @@ namespace windloads::aero {
 std::complex<double> theodorsen(double k);
 // Sears' function about mid-chord: S(k) = (J0(k) - i J1(k)) C(k) + i J1(k).
 std::complex<double> sears(double k);
+// Sears' function for a gust referred to the leading edge, S(k) e^{-i k}: the convected gust
+// w(s - x/b) reaches the leading edge (x = -b) k semichords of phase before mid-chord.  Küssner's
+// psi(s) counts s from the gust front's arrival at the leading edge, so T_psi(k) approximates this
+// one, not S(k) (whose phase it misses by k).
+std::complex<double> sears_leading_edge(double k);
 
 // R.T. Jones' approximation of Wagner's function: 1 - 0.165 e^{-0.0455 s} - 0.335 e^{-0.3 s}.
 IndicialFunction wagner_jones();

@@ -19,7 +19,10 @@ add_executable(windloads-unit-tests
   unit/test_args.cpp
   unit/test_modal_structure.cpp
   unit/test_latency_histogram.cpp
-  unit/test_search_path.cpp)
+  unit/test_search_path.cpp
+  unit/test_gust_transfer.cpp
+  unit/test_buffeting.cpp
+  unit/test_record_statistics.cpp)
 target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_cli windloads_span_config windloads_fit windloads_wind
                       windloads_structure GTest::gtest_main)
 target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
@@ -44,7 +47,7 @@ set_target_properties(windloads-fortran-module-check PROPERTIES
 
 add_dependencies(windloads-integration-tests windloads-fortran-module-check windloads-section windloads-motion windloads-record
                  windloads-validate windloads-bench windloads-fit windloads-gust
-                 windloads-solver windloads-flutter windloads-client-example windloads-fortran-example)
+                 windloads-solver windloads-flutter windloads-buffeting windloads-client-example windloads-fortran-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)
 
 # windloads used from outside: installed, moved, found by a CMake project and by pkg-config

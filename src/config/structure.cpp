@@ -117,4 +117,15 @@ structure::ModalStructure span_structure(const StructureConfig& c, const SpanCon
     return s;
 }
 
+structure::ResponsePoint response_point(const StructureConfig& c, const std::string& name, double y) {
+    if (!c.modal()) throw ConfigError(c.file + ": a section oscillator has no mode shapes to place a response point on");
+    structure::ResponsePoint point;
+    point.name = name;
+    for (const auto& m : c.modes) {
+        point.heave.push_back(shape_at(m, m.heave, y, c.file));
+        point.pitch.push_back(shape_at(m, m.pitch, y, c.file));
+    }
+    return point;
+}
+
 }  // namespace windloads::config

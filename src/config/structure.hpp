@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "structure/buffeting.hpp"
 #include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
 
@@ -42,5 +43,10 @@ StructureConfig load_structure(const std::string& name_or_path);
 // section on its own springs.  Throws ConfigError naming the mode when a section lies outside a
 // shape table or a shape has no generalized mass.
 structure::ModalStructure span_structure(const StructureConfig& structure, const SpanConfig& span);
+
+// The modes' shapes at a spanwise position y (a place between sections, e.g. mid-span), linear
+// in each shape table as at the sections; throws ConfigError naming the mode when y lies outside
+// a table.  A modal structure only.
+structure::ResponsePoint response_point(const StructureConfig& structure, const std::string& name, double y);
 
 }  // namespace windloads::config

@@ -9,23 +9,10 @@
 
 namespace windloads::structure {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-
-// Eigenvalues of the aeroelastic system with the derivatives taken at circular frequency w:
-// M q'' + (C - C_aero(w)) q' + (K - K_aero(w)) q = 0, the aerodynamic matrices projected on the
-// modes section by section (l_i Phi_i^T A_i Phi_i), as a 2n x 2n first-order system.
-Eigen::VectorXcd eigenvalues_at(const AeroelasticSpan& span, double U, double w) {
+ModalAerodynamics modal_aerodynamics(const AeroelasticSpan& span, double U, double w) {
     const auto& st = span.structure;
     const auto n = static_cast<Eigen::Index>(st.modes.size());
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), C = M, K = M;
-    for (Eigen::Index j = 0; j < n; ++j) {
-        const auto& m = st.modes[static_cast<std::size_t>(j)];
-        const double wj = 2.0 * kPi * m.frequency_hz;
-        M(j, j) = m.generalized_mass;
-        C(j, j) = 2.0 * m.generalized_mass * m.damping * wj;
-        K(j, j) = m.generalized_mass * wj * wj;
-    }
+    ModalAerodynamics a{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
     for (std::size_t i = 0; i < st.sections(); ++i) {
         const auto& deck = span.decks[i];
         const double Ui = U * span.speed_ratio[i], B = deck.width, q = 0.5 * span.air_density * Ui * Ui;
@@ -41,9 +28,31 @@ Eigen::VectorXcd eigenvalues_at(const AeroelasticSpan& span, double U, double w)
             Phi(0, j) = st.modes[static_cast<std::size_t>(j)].heave[i];
             Phi(1, j) = st.modes[static_cast<std::size_t>(j)].pitch[i];
         }
-        C -= st.force_length[i] * Phi.transpose() * Ca * Phi;
-        K -= st.force_length[i] * Phi.transpose() * Ka * Phi;
+        a.damping += st.force_length[i] * Phi.transpose() * Ca * Phi;
+        a.stiffness += st.force_length[i] * Phi.transpose() * Ka * Phi;
     }
+    return a;
+}
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// Eigenvalues of the aeroelastic system with the derivatives taken at circular frequency w:
+// M q'' + (C - C_aero(w)) q' + (K - K_aero(w)) q = 0, as a 2n x 2n first-order system.
+Eigen::VectorXcd eigenvalues_at(const AeroelasticSpan& span, double U, double w) {
+    const auto& st = span.structure;
+    const auto n = static_cast<Eigen::Index>(st.modes.size());
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), C = M, K = M;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const auto& m = st.modes[static_cast<std::size_t>(j)];
+        const double wj = 2.0 * kPi * m.frequency_hz;
+        M(j, j) = m.generalized_mass;
+        C(j, j) = 2.0 * m.generalized_mass * m.damping * wj;
+        K(j, j) = m.generalized_mass * wj * wj;
+    }
+    const auto aero = modal_aerodynamics(span, U, w);
+    C -= aero.damping;
+    K -= aero.stiffness;
     Eigen::MatrixXd Sys = Eigen::MatrixXd::Zero(2 * n, 2 * n);
     const Eigen::MatrixXd Minv = M.inverse();
     Sys.topRightCorner(n, n) = Eigen::MatrixXd::Identity(n, n);

@@ -12,6 +12,8 @@
 
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "windloads/aero/deck.hpp"
 #include "structure/modal_structure.hpp"
 #include "structure/section_oscillator.hpp"
@@ -48,6 +50,14 @@ struct AeroelasticSpan {
     std::vector<double> speed_ratio;            // U_i / U_0 per section
     double air_density = 1.225;
 };
+// The self-excited loads of every section projected on the modes, l_i Phi_i^T A_i Phi_i, with the
+// derivatives at circular frequency w [rad/s] > 0 and speed U: modal forces damping q' +
+// stiffness q (the matrices the eigenproblem subtracts from the structure's; also the frequency-
+// domain buffeting analysis's, buffeting.hpp).
+struct ModalAerodynamics {
+    Eigen::MatrixXd damping, stiffness;
+};
+ModalAerodynamics modal_aerodynamics(const AeroelasticSpan& span, double speed, double omega);
 AeroelasticSpan section_span(const SectionOscillator& s, const aero::DeckAerodynamics& deck, double air_density);
 std::vector<ModalDamping> aeroelastic_modes(const AeroelasticSpan& span, double speed);
 FlutterPoint flutter_speed(const AeroelasticSpan& span, double speed_min, double speed_max, int grid = 200);

@@ -47,7 +47,8 @@ Options:
   --structure NAME|FILE  the modal structure (config/structures/*.yaml with modes)
   --wind NAME|FILE       the wind config (default: the span's gust.wind)
   --speed U              scale every section's mean speed so that the first section's is U [m/s]
-  --frequencies N        frequencies of the log-spaced grid (default 4096)
+  --frequencies N        frequencies of the log-spaced grid (default 4096, or as many as the
+                         narrowest resonance needs: 4 in its half-power band 2 zeta f)
   --f-min F, --f-max F   its band [Hz] (default: the band the generator synthesises, from its
                          frequency resolution 1/(block dt) to below its Nyquist frequency)
   --point Y              a response point at spanwise position Y [m] (repeatable; default one at
@@ -79,7 +80,7 @@ struct Options {
     config::SpanConfig span;
     config::StructureConfig structure;
     config::WindConfig wind;
-    std::size_t frequencies = 4096;
+    std::size_t frequencies = 0;  // 0: 4096, or more where a resonance needs them
     double f_min = 0.0, f_max = 0.0;
     double duration = 600.0;
     std::vector<double> points;
@@ -134,9 +135,11 @@ Options parse(const cli::Args& args) {
         const double scale = U / o.span.sections.front().mean_wind_speed;
         for (auto& s : o.span.sections) s.mean_wind_speed *= scale;
     }
-    const long n = args.integer("--frequencies", 4096);
-    if (n < 16 || n > 10000000) throw cli::UsageError("--frequencies: expected a whole number 16..10000000");
-    o.frequencies = static_cast<std::size_t>(n);
+    if (args.has("--frequencies")) {
+        const long n = args.integer("--frequencies", 4096);
+        if (n < 16 || n > 10000000) throw cli::UsageError("--frequencies: expected a whole number 16..10000000");
+        o.frequencies = static_cast<std::size_t>(n);
+    }
     if (args.has("--f-min")) o.f_min = args.positive("--f-min", 1.0);
     if (args.has("--f-max")) o.f_max = args.positive("--f-max", 1.0);
     o.duration = args.positive("--duration", 600.0);
@@ -340,7 +343,11 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
         c.checked = std::find(checked.begin(), checked.end(), name) != checked.end();
         c.fd_rms = f->rms();
         c.fd_peak = f->expected_peak();
-        c.td = tools::batch_means_rms(records, batch_samples);
+        try {
+            c.td = tools::batch_means_rms(records, batch_samples);
+        } catch (const std::invalid_argument& e) {
+            throw cli::UsageError(std::string(e.what()) + " (--batch " + std::to_string(batch) + " s)");
+        }
         c.td_peak = tools::mean_window_peaks(records, window);
         welch[name] = tools::welch_psd(records, dt, segment);
         rows.push_back(c);
@@ -438,10 +445,25 @@ int run(int argc, char** argv) {
     const auto band = structure::generator_band(p);
     const double f_min = o.f_min > 0.0 ? o.f_min : band.lowest, f_max = o.f_max > 0.0 ? o.f_max : band.highest;
     if (!(f_max > f_min)) throw cli::UsageError("--f-min must be below --f-max");
-    const auto grid = structure::log_grid(f_min, f_max, o.frequencies);
-    const auto modes = structure::check_resonances(p, grid);
+    auto grid = structure::log_grid(f_min, f_max, o.frequencies ? o.frequencies : 4096);
+    auto modes = structure::check_resonances(p, grid);
+    if (!o.frequencies) {  // by default as many as the narrowest resonance needs
+        std::size_t needed = grid.size();
+        for (const auto& m : modes) {
+            if (m.inside) needed = std::max(needed, m.frequencies_needed);
+        }
+        if (needed > grid.size()) {
+            grid = structure::log_grid(f_min, f_max, needed);
+            modes = structure::check_resonances(p, grid);
+        }
+    }
+    // The narrowest resonance the grid misses (the one that needs the most frequencies).
+    const structure::ResonanceCheck* missed = nullptr;
     for (const auto& m : modes) {
-        if (m.resolved) continue;
+        if (!m.resolved && (!missed || !m.inside || (missed->inside && m.frequencies_needed > missed->frequencies_needed))) missed = &m;
+    }
+    if (missed) {
+        const auto& m = *missed;
         std::ostringstream msg;
         msg.precision(4);
         msg << "the frequency grid is too coarse for mode '" << m.mode << "' (" << m.frequency << " Hz, damping " << m.damping << "): ";

@@ -53,7 +53,11 @@ def main(directory):
     fig, axes = plt.subplots((len(modal) + 2) // 3, 3, figsize=(11, 2.6 * ((len(modal) + 2) // 3) + 0.6), squeeze=False)
     for ax, name in zip(axes.flat, modal):
         overlay(ax, name, fd, td)
-        ax.set_xlim(max(low, 0.01), min(high, 1.0))
+        x0, x1 = max(low, 0.01), min(high, 1.0)
+        ax.set_xlim(x0, x1)
+        shown = [v for f, v in zip(fd["frequency_hz"], fd[name]) if x0 <= f <= x1 and v > 0]
+        if shown:
+            ax.set_ylim(min(shown) / 10, max(shown) * 10)
     for ax in list(axes.flat)[len(modal):]:
         ax.axis("off")
     axes.flat[0].legend(fontsize=7)

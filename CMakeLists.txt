@@ -166,7 +166,7 @@ add_executable(windloads-fit src/tools/fit_main.cpp)
 target_link_libraries(windloads-fit PRIVATE windloads_fit windloads_cli)
 
 add_executable(windloads-bench src/tools/bench_main.cpp)
-target_link_libraries(windloads-bench PRIVATE windloads_span_config windloads_wind benchmark::benchmark)
+target_link_libraries(windloads-bench PRIVATE windloads_span_config windloads_wind windloads_structure benchmark::benchmark)
 
 # Process wiring: one small main() per node over a shared support file.
 windloads_private_library(windloads_nodes src/nodes/node_support.cpp src/nodes/section_service.cpp)

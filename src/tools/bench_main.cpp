@@ -14,6 +14,9 @@
 #include <vector>
 #include <string>
 
+#include "structure/buffeting.hpp"
+#include "structure/coupling.hpp"
+#include "wind/field_gusts.hpp"
 #include "windloads/aero/section_model.hpp"
 #include "windloads/config/deck_loader.hpp"
 #include "windloads/wind/turbulence_field.hpp"
@@ -104,6 +107,81 @@ void gust_step(benchmark::State& bench) {
     }
 }
 
+// A buffeting span of N Akashi sections along its 1991 m main span, 6 modes (three vertical, three
+// torsional half-sine harmonics, 0.5% damping), 23 t/m and 3.3e6 kg m^2/m lumped at the sections,
+// U = 26 m/s (about half the flutter speed), the open-terrain turbulence at dt = 0.2 s.
+structure::BuffetingProblem buffeting_span(std::size_t n) {
+    constexpr double kPi = 3.14159265358979323846, kLength = 1991.0, kU = 26.0;
+    structure::BuffetingProblem p;
+    const auto deck = config::load_deck("akashi");
+    for (std::size_t i = 0; i < n; ++i) {
+        aero::SectionParameters s;
+        s.deck = deck;
+        s.mean_wind_speed = kU;
+        s.influence_length = kLength / static_cast<double>(n);
+        s.initial_history = aero::InitialHistory::steady;
+        p.sections.push_back(s);
+        p.positions.push_back(-0.5 * kLength + (static_cast<double>(i) + 0.5) * s.influence_length);
+        p.structure.force_length.push_back(s.influence_length);
+    }
+    const double frequencies[] = {0.064, 0.086, 0.13, 0.15, 0.23, 0.33};
+    for (int j = 0; j < 6; ++j) {
+        structure::Mode m;
+        m.name = "mode " + std::to_string(j + 1);
+        m.frequency_hz = frequencies[j];
+        m.damping = 0.005;
+        const bool torsion = j == 3 || j == 4 || j == 5;
+        const int harmonic = torsion ? j - 2 : j + 1;
+        for (double y : p.positions) {
+            const double shape = std::sin(harmonic * kPi * (y / kLength + 0.5));
+            m.heave.push_back(torsion ? 0.0 : shape);
+            m.pitch.push_back(torsion ? shape : 0.0);
+        }
+        m.generalized_mass = structure::lumped_generalized_mass(m, p.structure.force_length, 23000.0, 3.312e6);
+        p.structure.modes.push_back(m);
+    }
+    p.wind.u = {0.10, 0.0, 100.0, 10.0};
+    p.wind.w = {0.05, 0.0, 8.33, 6.5};
+    p.wind.time_step = 0.2;
+    p.wind.seed = 2024;
+    return p;
+}
+
+// The frequency-domain analysis: sections x 6 modes x 4096 frequencies over the generator's band.
+void buffeting_frequency_domain(benchmark::State& bench) {
+    const auto p = buffeting_span(static_cast<std::size_t>(bench.range(0)));
+    const auto band = structure::generator_band(p);
+    const auto grid = structure::log_grid(band.lowest, band.highest, 4096);
+    for (auto _ : bench) benchmark::DoNotOptimize(structure::analyse_buffeting(p, grid));
+    bench.counters["sections"] = static_cast<double>(bench.range(0));
+    bench.counters["frequencies"] = 4096;
+}
+
+// The time domain of the same span in-process, as windloads-solver --in-process runs it (implicit
+// coupling, the gust field the gust node would stream): simulated seconds per wall-clock second.
+void buffeting_time_domain(benchmark::State& bench) {
+    const auto p = buffeting_span(static_cast<std::size_t>(bench.range(0)));
+    structure::CouplingSettings settings;
+    settings.time_step = p.wind.time_step;
+    settings.steps = 3000;  // 600 s
+    double simulated = 0.0;
+    for (auto _ : bench) {
+        std::vector<wind::FieldPoint> points;
+        for (std::size_t i = 0; i < p.sections.size(); ++i) points.push_back({p.positions[i], p.sections[i].mean_wind_speed});
+        wind::FieldGusts field(wind::TurbulenceField(p.wind, points));
+        structure::InProcessLoads loads(p.sections, [&field](std::size_t i, double t, double& u, double& w) {
+            const auto g = field.at(i, t);
+            u = g.u;
+            w = g.w;
+        });
+        structure::ModalState initial;
+        initial.q.assign(p.structure.modes.size(), 0.0);
+        benchmark::DoNotOptimize(structure::run_coupled(p.structure, std::vector<double>(p.sections.size(), 0.0), initial, loads, settings));
+        simulated += static_cast<double>(settings.steps) * settings.time_step;
+    }
+    bench.counters["simulated_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -118,7 +196,11 @@ int main(int argc, char** argv) {
                 "  BM_GustBlock/markov/N                one turbulence block (4096 samples, u and w) for N\n"
                 "                                       points, O(N) factor (equal mean speeds)\n"
                 "  BM_GustBlock/dense_cholesky/N        the same with a dense Cholesky per frequency\n"
-                "  BM_GustStep/markov/N                 one streamed time step for N points\n\n"
+                "  BM_GustStep/markov/N                 one streamed time step for N points\n"
+                "  BM_BuffetingFrequencyDomain/N        windloads-buffeting's analysis of N Akashi sections x 6\n"
+                "                                       modes x 4096 frequencies (seconds per analysis)\n"
+                "  BM_BuffetingTimeDomain/N             the same span's time domain in-process (implicit coupling,\n"
+                "                                       gust field, dt = 0.2 s): simulated_s_per_wall_s\n\n"
                 "Google Benchmark's own options follow (e.g. --benchmark_filter=REGEX,\n"
                 "--benchmark_repetitions=N, --benchmark_format=json).\n\n");
             break;
@@ -133,6 +215,8 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark("BM_GustBlock/markov", gust_block, false)->RangeMultiplier(2)->Range(8, 256)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_GustBlock/dense_cholesky", gust_block, true)->RangeMultiplier(2)->Range(8, 128)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_GustStep/markov", gust_step)->RangeMultiplier(4)->Range(8, 128);
+    benchmark::RegisterBenchmark("BM_BuffetingFrequencyDomain", buffeting_frequency_domain)->Arg(8)->Arg(32)->Unit(benchmark::kSecond);
+    benchmark::RegisterBenchmark("BM_BuffetingTimeDomain", buffeting_time_domain)->Arg(8)->Arg(32)->Unit(benchmark::kSecond);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     benchmark::RunSpecifiedBenchmarks();

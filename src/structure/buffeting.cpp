@@ -185,6 +185,20 @@ double davenport_peak_factor(double nu, double T) {
     return r + kEuler / r;
 }
 
+double vanmarcke_peak_factor(double nu, double delta, double T) {
+    if (!(nu * T > 1.0) || !(delta > 0.0)) return 0.0;
+    // E[max / sigma] = integral over r of P(max > r sigma), by the midpoint rule to r = 12
+    const double de = std::pow(std::min(delta, 1.0), 1.2);
+    double expected = 0.0;
+    const double dr = 1e-3;
+    for (double r = 0.5 * dr; r < 12.0; r += dr) {
+        const double tail = std::exp(-0.5 * r * r);
+        const double below = (1.0 - tail) * std::exp(-nu * T * (1.0 - std::exp(-std::sqrt(0.5 * kPi) * de * r)) * tail / (1.0 - tail));
+        expected += (1.0 - below) * dr;
+    }
+    return expected;
+}
+
 BuffetingResult analyse_buffeting(const BuffetingProblem& p, const std::vector<double>& f, double duration,
                                   const std::function<void(std::size_t, std::size_t)>& progress) {
     check(p);
@@ -310,6 +324,9 @@ BuffetingResult analyse_buffeting(const BuffetingProblem& p, const std::vector<d
         r.m2 = integrate(f, r.psd, 2);
         r.crossing_rate = r.variance > 0.0 ? std::sqrt(r.m2 / r.variance) : 0.0;
         r.peak_factor = davenport_peak_factor(r.crossing_rate, duration);
+        const double m1 = integrate(f, r.psd, 1);
+        r.bandwidth = r.variance > 0.0 && r.m2 > 0.0 ? std::sqrt(std::max(0.0, 1.0 - m1 * m1 / (r.variance * r.m2))) : 0.0;
+        r.clumped_peak_factor = vanmarcke_peak_factor(r.crossing_rate, r.bandwidth, duration);
     }
     return result;
 }

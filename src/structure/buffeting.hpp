@@ -21,6 +21,11 @@
 // Expected largest peak of the fluctuation in a record of duration T (Davenport 1964):
 //   g sigma,  g = sqrt(2 ln(nu T)) + 0.5772 / sqrt(2 ln(nu T)),  nu = sqrt(m2 / m0),
 //   m_k = integral of f^k S(f) df (the mean up-crossing rate nu from the spectral moments).
+// Davenport counts the up-crossings of a high level as independent (Poisson); those of a narrow-
+// band response come in clumps, one per envelope swell, so fewer independent chances: Vanmarcke's
+// (1975) first-passage distribution with the bandwidth delta = sqrt(1 - m1^2 / (m0 m2)),
+//   P(max < r sigma) = (1 - e^{-r^2/2}) exp(-nu T (1 - exp(-sqrt(pi/2) delta^1.2 r)) / (e^{r^2/2} - 1)),
+// gives the expected peak of such a response too (reported beside Davenport's, not checked).
 #pragma once
 
 #include <string>
@@ -88,6 +93,8 @@ struct ResponseSpectrum {
     double m2 = 0.0;             // integral of f^2 S df [unit^2 Hz^2]
     double crossing_rate = 0.0;  // nu = sqrt(m2 / m0) [Hz]
     double peak_factor = 0.0;    // Davenport's g for the duration
+    double bandwidth = 0.0;      // Vanmarcke's delta
+    double clumped_peak_factor = 0.0;  // Vanmarcke's expected peak / sigma
     double rms() const;
     double expected_peak() const { return peak_factor * rms(); }
 };
@@ -102,6 +109,8 @@ struct BuffetingResult {
 // Davenport's peak factor for a crossing rate nu [Hz] and a duration T [s]; for nu T <= 1 (less
 // than one crossing) the formula does not hold: returns 0.
 double davenport_peak_factor(double crossing_rate, double duration);
+// Vanmarcke's expected largest value over sigma for the bandwidth delta in (0, 1].
+double vanmarcke_peak_factor(double crossing_rate, double bandwidth, double duration);
 
 // The analysis on a frequency grid (increasing, > 0).  Throws std::invalid_argument for a
 // problem that does not fit together.  progress(done, total), if given, is called now and then.

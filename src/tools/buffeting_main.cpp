@@ -71,6 +71,8 @@ Checks with --records (for the modal coordinates and the response points' h and 
 5% where the 95% interval is narrower than +-3%; resonance peaks (each mode's coordinate, Welch PSD
 against the frequency domain's) within 2%; observed peaks within 10% of the expected ones. The last
 line printed is rms_ratio_worst=<the time/frequency RMS ratio furthest from 1 among them>.
+Beside the peaks, Vanm.: the observed peak over Vanmarcke's (1975) expected one, which counts the
+clumping of a narrow-band response's crossings (Davenport's does not); shown, not checked.
 
 Exit status: 0; 1 a check failed (--records); 2 bad input: a span without modes, a speed at or above
 the flutter speed (given), a grid too coarse for a resonance (the mode named), a bad option or file.
@@ -182,12 +184,13 @@ void write_outputs(const fs::path& dir, const structure::BuffetingResult& r, con
     fs::create_directories(dir);
     std::ofstream summary(dir / "summary.csv");
     summary.precision(10);
-    summary << "name,unit,rms,background_rms,resonant_rms,resonant_share,crossing_rate_hz,peak_factor,expected_peak\n";
+    summary << "name,unit,rms,background_rms,resonant_rms,resonant_share,crossing_rate_hz,peak_factor,expected_peak,bandwidth,"
+               "vanmarcke_peak_factor\n";
     for (const auto& o : r.outputs) {
         summary << o.name << ',' << o.unit << ',' << o.rms() << ',' << std::sqrt(std::max(0.0, o.background_variance)) << ','
                 << std::copysign(std::sqrt(std::abs(o.resonant_variance)), o.resonant_variance) << ','
                 << (o.variance > 0.0 ? o.resonant_variance / o.variance : 0.0) << ',' << o.crossing_rate << ',' << o.peak_factor
-                << ',' << o.expected_peak() << '\n';
+                << ',' << o.expected_peak() << ',' << o.bandwidth << ',' << o.clumped_peak_factor << '\n';
     }
     std::ofstream psd(dir / "psd.csv");
     psd.precision(10);
@@ -261,7 +264,7 @@ Table read_solver_csv(const std::string& file) {
 struct Comparison {
     std::string name;
     bool checked = false;  // one of the agreement quantities (modes, response points)
-    double fd_rms = 0.0, fd_peak = 0.0, fd_peak_frequency = 0.0;
+    double fd_rms = 0.0, fd_peak = 0.0, fd_clumped_peak = 0.0, fd_peak_frequency = 0.0;
     tools::RmsEstimate td;
     tools::PeakEstimate td_peak;
     double td_peak_frequency = 0.0;
@@ -343,6 +346,7 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
         c.checked = std::find(checked.begin(), checked.end(), name) != checked.end();
         c.fd_rms = f->rms();
         c.fd_peak = f->expected_peak();
+        c.fd_clumped_peak = f->clumped_peak_factor * f->rms();
         try {
             c.td = tools::batch_means_rms(records, batch_samples);
         } catch (const std::invalid_argument& e) {
@@ -376,8 +380,8 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
                 "Welch segments of %.0f s; observed peaks: the mean over %.0f-s windows of max(x - mean).\n\n",
                 o.records.size(), static_cast<double>(samples) * dt, skip, dt, static_cast<double>(batch_samples) * dt,
                 static_cast<double>(segment) * dt, o.duration);
-    std::printf("%-12s | %11s | %11s %8s %4s | %6s | %9s %9s %6s | %8s %8s %6s | %s\n", "quantity", "RMS freq.", "RMS time", "95% +-",
-                "nb", "ratio", "peak freq", "peak time", "ratio", "f_r freq", "f_r time", "diff", "checks");
+    std::printf("%-12s | %11s | %11s %8s %4s | %6s | %9s %9s %6s %6s | %8s %8s %6s | %s\n", "quantity", "RMS freq.", "RMS time", "95% +-",
+                "nb", "ratio", "peak freq", "peak time", "ratio", "Vanm.", "f_r freq", "f_r time", "diff", "checks");
     bool all_ok = true;
     double worst = 1.0;
     for (auto& c : rows) {
@@ -394,9 +398,10 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
                       (c.peak_ok ? "peak ok" : "PEAK FAILS");
             if (c.fd_peak_frequency > 0.0) verdict += c.frequency_ok ? ", f_r ok" : ", F_R FAILS";
         }
-        std::printf("%-12s | %11.4e | %11.4e %7.2f%% %4zu | %6.3f | %9.3e %9.3e %6.3f |", c.name.c_str(), c.fd_rms, c.td.rms,
+        std::printf("%-12s | %11.4e | %11.4e %7.2f%% %4zu | %6.3f | %9.3e %9.3e %6.3f %6.3f |", c.name.c_str(), c.fd_rms, c.td.rms,
                     100.0 * c.td.relative_half_width(), c.td.batches, c.ratio(), c.fd_peak, c.td_peak.mean_peak,
-                    c.fd_peak > 0.0 ? c.td_peak.mean_peak / c.fd_peak : 0.0);
+                    c.fd_peak > 0.0 ? c.td_peak.mean_peak / c.fd_peak : 0.0,
+                    c.fd_clumped_peak > 0.0 ? c.td_peak.mean_peak / c.fd_clumped_peak : 0.0);
         if (c.fd_peak_frequency > 0.0) {
             std::printf(" %8.5f %8.5f %+5.2f%% | %s\n", c.fd_peak_frequency, c.td_peak_frequency,
                         100.0 * (c.td_peak_frequency / c.fd_peak_frequency - 1.0), verdict.c_str());
@@ -410,10 +415,10 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
         std::ofstream out(dir / "comparison.csv");
         out.precision(10);
         out << "name,checked,rms_frequency_domain,rms_time_domain,rms_half_width_95,batches,ratio,peak_frequency_domain,"
-               "peak_time_domain,peak_windows,resonance_frequency_domain,resonance_time_domain\n";
+               "peak_time_domain,peak_windows,peak_vanmarcke,resonance_frequency_domain,resonance_time_domain\n";
         for (const auto& c : rows) {
             out << c.name << ',' << (c.checked ? 1 : 0) << ',' << c.fd_rms << ',' << c.td.rms << ',' << c.td.half_width << ','
-                << c.td.batches << ',' << c.ratio() << ',' << c.fd_peak << ',' << c.td_peak.mean_peak << ',' << c.td_peak.windows << ','
+                << c.td.batches << ',' << c.ratio() << ',' << c.fd_peak << ',' << c.td_peak.mean_peak << ',' << c.td_peak.windows << ',' << c.fd_clumped_peak << ','
                 << c.fd_peak_frequency << ',' << c.td_peak_frequency << '\n';
         }
         std::ofstream psd(dir / "time_psd.csv");

@@ -244,9 +244,11 @@ const Row* find(const std::vector<Row>& rows, const Row& like, const char* schem
 }
 
 void print_table(std::FILE* out, const std::vector<Row>& rows, const Options& o) {
-    std::fprintf(out, "Forced oscillation, self-excited forces only; ds = %g, thesis scheme s_L = %g, kernel at %s.\n",
-                 o.ds, o.memory_length, o.pairing == aero::ThesisPairing::program ? "(m + 1) ds (its program)" : "m ds (eq. 6.3)");
-    std::fprintf(out, "Amplitude of L/(qB) or M/(qB^2) per unit input, phase [rad]; error = ours vs C T(k).\n\n");
+    const bool gust = std::any_of(o.inputs.begin(), o.inputs.end(), tools::is_gust);
+    std::fprintf(out, "Forced oscillation, self-excited forces only%s; ds = %g, thesis scheme s_L = %g, kernel at %s.\n",
+                 gust ? " (a gust input w or u: buffeting forces only)" : "", o.ds, o.memory_length, o.pairing == aero::ThesisPairing::program ? "(m + 1) ds (its program)" : "m ds (eq. 6.3)");
+    std::fprintf(out, "Amplitude of L/(qB) or M/(qB^2) per unit input, phase [rad]; error = ours vs C T(k)%s.\n\n",
+                 gust ? " (a gust: vs chi(k))" : "");
     std::fprintf(out, "%-8s %-5s %-6s %4s | %-15s | %-26s | %-26s | %-13s | %-13s\n", "deck", "input", "output", "k",
                  "C T(k)", "exact scheme (err)", "thesis scheme (err)", "thesis: FD", "thesis: prog");
     for (const auto& r : rows) {

@@ -22,6 +22,10 @@
 #   --out DIR          (default out/buffeting)
 #   --domain N         DDS domain id (default 0)
 #   --no-off           skip the cases without self-excited loads
+#   --bench N          instead: the benchmark span of windloads-bench (N Akashi sections along
+#                      1991 m, 6 modes, U = 26 m/s, dt 0.2 s): the frequency-domain analysis's
+#                      wall time (4096 frequencies) and a 600-s record over DDS, simulated
+#                      seconds per wall second
 # Exit status: 0 when every applicable check passed, 1 when one failed, 2 on bad options.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -38,6 +42,7 @@ dt=0.2
 out=""
 domain=0
 off=1
+bench=""
 while (($#)); do
   case "$1" in
     --span) span_file="$2"; shift 2 ;;
@@ -51,7 +56,8 @@ while (($#)); do
     --out) out="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --no-off) off=0; shift ;;
-    -h|--help) windloads_help 24; exit 0 ;;
+    --bench) bench="$2"; shift 2 ;;
+    -h|--help) windloads_help 28; exit 0 ;;
     *) echo "buffeting.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -66,6 +72,49 @@ structure="$(cd "$(dirname "$structure")" && pwd)/$(basename "$structure")"
 wind_file="$wind"
 [[ -f "$wind_file" ]] || wind_file="$here/config/wind/$wind.yaml"
 [[ -f "$wind_file" ]] || { echo "buffeting.sh: no wind config $wind_file" >&2; exit 2; }
+
+if [[ -n "$bench" ]]; then
+  [[ "$bench" =~ ^[1-9][0-9]*$ ]] || { echo "buffeting.sh: --bench: expected a number of sections" >&2; exit 2; }
+  dir="$out/bench_$bench"
+  mkdir -p "$dir"
+  # The span and modes of windloads-bench's BM_Buffeting* (bench_main.cpp: buffeting_span).
+  /usr/bin/python3 - "$dir" "$bench" "$here" "$domain" "$wind_file" <<'PY'
+import math, os, re, sys
+d, n, here, domain, wind = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5]
+length, U = 1991.0, 26.0
+l = length / n
+ys = [-0.5 * length + (i + 0.5) * l for i in range(n)]
+with open(os.path.join(d, "span.yaml"), "w") as f:
+    f.write("name: bench_%d\ndds: {domain_id: %s}\ntime_step: 0.2\nsteps: 3000\n" % (n, domain))
+    f.write("gust: {source: dds, wind: %s}\nmodel: {initial_history: steady}\n" % os.path.join(d, "wind.yaml"))
+    f.write("motion: {kind: harmonic, amplitude: 0, frequency_hz: 1, timeout_s: 60}\nsections:\n")
+    for i, y in enumerate(ys):
+        f.write("  - {id: %d, y: %r, deck: %s, influence_length: %r, mean_wind_speed: %r}\n" % (i + 1, y, os.path.join(here, "config", "decks", "akashi.yaml"), l, U))
+grid = [-0.5 * length + length * k / 64 for k in range(65)]
+with open(os.path.join(d, "modes.yaml"), "w") as f:
+    f.write("name: bench modes\nmass: 23000.0\ninertia: 3.312e6\nmodes:\n")
+    for j, fr in enumerate([0.064, 0.086, 0.13, 0.15, 0.23, 0.33]):
+        torsion = j >= 3
+        h = (j - 2) if torsion else (j + 1)
+        shape = [math.sin(h * math.pi * (y / length + 0.5)) for y in grid]
+        f.write("  - name: mode %d\n    frequency_hz: %r\n    damping: 0.005\n    shape:\n      y: %r\n      %s: %r\n" % (j + 1, fr, grid, "pitch" if torsion else "heave", shape))
+w = open(wind).read()
+w = re.sub(r"(?m)^time_step:.*$", "time_step: 0.2", w)
+w = re.sub(r"(?m)^lead_time:.*$", "lead_time: 2", w)
+w = re.sub(r"(?m)^duration:.*$", "", w) + "duration: 700\n"
+open(os.path.join(d, "wind.yaml"), "w").write(w)
+PY
+  start=$(date +%s.%N)
+  "$bin/windloads-buffeting" --span "$dir/span.yaml" --structure "$dir/modes.yaml" --frequencies 4096 --no-plot >"$dir/frequency_domain.txt"
+  fd=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }')
+  WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$dir/span.yaml" --out "$dir/run" \
+    --sections-per-process 8 --solver "--structure $dir/modes.yaml --coupling implicit --initial-modes 0,0,0,0,0,0 --out $dir/record.csv" \
+    | grep "windloads-solver:" | tee "$dir/time_domain.txt"
+  wall=$(sed -n 's/.*, \([0-9.]*\) s$/\1/p' "$dir/time_domain.txt")
+  echo "frequency domain, $bench sections x 6 modes x 4096 frequencies: $fd s (with loading the configs)"
+  echo "time domain over DDS, $bench sections, dt 0.2 s: 600 s simulated in $wall s: $(awk -v w="$wall" 'BEGIN { printf "%.1f", 600 / w }') simulated s per wall s"
+  exit 0
+fi
 
 "$bin/windloads-flutter" --span "$span_file" --structure "$structure" --speed-min 5 --speed-max 400 --table 0 | tee "$out/flutter.txt"
 uf=$(sed -n 's/^flutter_speed=//p' "$out/flutter.txt")

@@ -364,7 +364,7 @@ void init_section_model(py::module_& module) {
                 return py::dict("deck"_a = m.deck, "mean_wind_speed"_a = p.mean_wind_speed, "air_density"_a = p.air_density,
                                 "static_angle"_a = p.static_angle, "influence_length"_a = p.influence_length,
                                 "gust_admittance"_a = admittance, "along_wind_gust_terms"_a = p.along_wind_gust_terms,
-                                "vertical_gust_drag_terms"_a = p.vertical_gust_drag_terms,
+                                "vertical_gust_drag_terms"_a = p.vertical_gust_drag_terms, "self_excited"_a = p.self_excited,
                                 "memory"_a = p.scheme == aero::MemoryScheme::exact ? "exact" : "thesis",
                                 "interpolation"_a = p.interpolation == aero::InputInterpolation::quadratic ? "quadratic" : "linear",
                                 "initial_history"_a = p.initial_history == aero::InitialHistory::rest ? "rest" : "steady",

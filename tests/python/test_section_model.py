@@ -6,6 +6,7 @@ history is a forced motion with gusts, variable steps, a repeated time stamp, an
 sample and angles beyond the static coefficients' range, so that every status path is there.
 """
 
+import os
 import subprocess
 
 import numpy as np
@@ -218,3 +219,22 @@ def test_a_later_run_never_writes_into_arrays_still_in_use():
     del lift, nodal
     third = model.run(**{k: (v + 200.0 if k == "time" else v) for k, v in x.items()})
     assert np.all(np.isfinite(third.lift[:10])) and not np.shares_memory(third.lift, second.lift)
+
+
+def test_from_span_honours_the_span_switching_the_self_excited_loads_off(tmp_path):
+    # model: {self_excited: false}: the section's self-excited loads are 0, its buffeting unchanged.
+    config = os.environ.get("WINDLOADS_SOURCE_DIR", "")
+    text = open(os.path.join(config, "config", "spans", "akashi_8.yaml")).read()
+    text = text.replace("deck: akashi", "deck: " + os.path.join(config, "config", "decks", "akashi.yaml"))
+    text = text.replace("model:\n", "model:\n  self_excited: false\n", 1)
+    (tmp_path / "off.yaml").write_text(text)
+    off = windloads.SectionModel.from_span(str(tmp_path / "off.yaml"), 3)
+    on = windloads.SectionModel.from_span("akashi_8", 3)
+    assert off.parameters["self_excited"] is False and on.parameters["self_excited"] is True
+    x = forced_history(fixed_step=True)
+    a, b = on.run(**x), off.run(**x)
+    valid = np.isfinite(b.lift)  # the history's last sample is implausible: NaN, flagged
+    assert valid.sum() == len(valid) - 1
+    assert np.all(b.self_excited.lift[valid] == 0.0) and np.all(b.self_excited.moment[valid] == 0.0)
+    assert np.any(a.self_excited.lift[valid] != 0.0)
+    assert np.array_equal(a.buffeting.lift, b.buffeting.lift, equal_nan=True)

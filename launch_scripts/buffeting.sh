@@ -196,7 +196,7 @@ for f in ${factors//,/ }; do
     ((case_status == 0)) || status=1
     {
       echo "$name (U/U_f = $f)"
-      sed -n '/^quantity .*RMS freq/,/^$/p' "$case_dir/comparison.txt" | grep -E "^(quantity|q_|h_mid|alpha_mid)" || true
+      sed -n '/^quantity .*RMS FD/,/^$/p' "$case_dir/comparison.txt" | grep -E "^(quantity|q_|h_mid|alpha_mid)" || true
       grep "^rms_ratio_worst=" "$case_dir/comparison.txt" | sed 's/^/  case /' || true
       echo
     } >>"$summary"

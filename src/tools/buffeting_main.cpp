@@ -376,12 +376,13 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
     });
     std::size_t samples = 0;
     for (const auto& r : series.begin()->second) samples += r.size();
-    std::printf("\nTime domain: %zu records, %.0f s after skipping %.0f s each (dt %.4g s); 95%% intervals by batch means of %.0f s;\n"
-                "Welch segments of %.0f s; observed peaks: the mean over %.0f-s windows of max(x - mean).\n\n",
+    std::printf("\nTime domain (TD) against frequency domain (FD): %zu records, %.0f s after skipping %.0f s each (dt %.4g s);\n"
+                "95%% intervals of the RMS by batch means of %.0f s; Welch segments of %.0f s; peak: FD Davenport's expected, TD the\n"
+                "mean over %.0f-s windows of max(x - mean); f_r: each mode's resonance peak in its coordinate's PSD.\n\n",
                 o.records.size(), static_cast<double>(samples) * dt, skip, dt, static_cast<double>(batch_samples) * dt,
                 static_cast<double>(segment) * dt, o.duration);
-    std::printf("%-12s | %11s | %11s %8s %4s | %6s | %9s %9s %6s %6s | %8s %8s %6s | %s\n", "quantity", "RMS freq.", "RMS time", "95% +-",
-                "nb", "ratio", "peak freq", "peak time", "ratio", "Vanm.", "f_r freq", "f_r time", "diff", "checks");
+    std::printf("%-12s | %11s | %11s %8s %4s | %6s | %9s %9s %6s %6s | %8s %8s %6s | %s\n", "quantity", "RMS FD", "RMS TD", "95% +-",
+                "nb", "ratio", "peak FD", "peak TD", "ratio", "Vanm.", "f_r FD", "f_r TD", "diff", "checks");
     bool all_ok = true;
     double worst = 1.0;
     for (auto& c : rows) {

@@ -15,8 +15,8 @@
 #   --structure FILE   its modes (default config/structures/akashi_span_modes.yaml)
 #   --wind NAME|FILE   wind config (default open_terrain); its time step is set to --time-step
 #   --factors LIST     mean speeds as fractions of the flutter speed (default 0.5,0.8)
-#   --seeds N          records per case with the self-excited loads (default 8)
-#   --seeds-off N      records per case without them (default 3)
+#   --seeds N          records per case with the self-excited loads (default 9)
+#   --seeds-off N      records per case without them (default 2)
 #   --seconds S        simulated seconds per record (default 16000)
 #   --time-step DT     of the solver and of the wind (default 0.2 s: 30 steps per torsion period)
 #   --out DIR          (default out/buffeting)
@@ -35,8 +35,8 @@ span_file="$here/config/spans/akashi_8_turbulent.yaml"
 structure="$here/config/structures/akashi_span_modes.yaml"
 wind=open_terrain
 factors="0.5,0.8"
-seeds=8
-seeds_off=3
+seeds=9
+seeds_off=2
 seconds=16000
 dt=0.2
 out=""

@@ -10,7 +10,8 @@
 #
 # Usage: launch_scripts/buffeting.sh [--span FILE] [--structure FILE] [--wind NAME|FILE]
 #                                    [--factors LIST] [--seeds N] [--seeds-off N] [--seconds S]
-#                                    [--time-step DT] [--out DIR] [--domain N] [--no-off]
+#                                    [--time-step DT] [--interpolation linear|quadratic]
+#                                    [--out DIR] [--domain N] [--no-off]
 #   --span FILE        span (default config/spans/akashi_8_turbulent.yaml: 8 Akashi sections)
 #   --structure FILE   its modes (default config/structures/akashi_span_modes.yaml)
 #   --wind NAME|FILE   wind config (default open_terrain); its time step is set to --time-step
@@ -19,6 +20,10 @@
 #   --seeds-off N      records per case without them (default 2)
 #   --seconds S        simulated seconds per record (default 16000)
 #   --time-step DT     of the solver and of the wind (default 0.2 s: 30 steps per torsion period)
+#   --interpolation I  the sections' input between samples (default linear: the gust is
+#                      synthesised up to the Nyquist frequency of DT, where a parabola through
+#                      three samples overshoots the band-limited signal; with Akashi's fast lift
+#                      lag that made the lift RMS 10% high at dt 0.2 s; docs/guide/buffeting.md)
 #   --out DIR          (default out/buffeting)
 #   --domain N         DDS domain id (default 0)
 #   --no-off           skip the cases without self-excited loads
@@ -39,6 +44,7 @@ seeds=9
 seeds_off=2
 seconds=16000
 dt=0.2
+interpolation=linear
 out=""
 domain=0
 off=1
@@ -53,6 +59,7 @@ while (($#)); do
     --seeds-off) seeds_off="$2"; shift 2 ;;
     --seconds) seconds="$2"; shift 2 ;;
     --time-step) dt="$2"; shift 2 ;;
+    --interpolation) interpolation="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --no-off) off=0; shift ;;
@@ -61,6 +68,8 @@ while (($#)); do
     *) echo "buffeting.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+[[ "$interpolation" == linear || "$interpolation" == quadratic ]] ||
+  { echo "buffeting.sh: --interpolation: expected linear or quadratic, got '$interpolation'" >&2; exit 2; }
 for n in "$seeds" "$seeds_off"; do
   [[ "$n" =~ ^[0-9]+$ ]] || { echo "buffeting.sh: --seeds, --seeds-off: expected a whole number" >&2; exit 2; }
 done
@@ -122,11 +131,12 @@ uf=$(sed -n 's/^flutter_speed=//p' "$out/flutter.txt")
 steps=$(awk -v s="$seconds" -v dt="$dt" 'BEGIN { printf "%d", s / dt + 0.5 }')
 
 # Writes CASE/span_SEED.yaml and CASE/wind_SEED.yaml: the span with every speed scaled so that the
-# first section's is U, the time step and steps, the domain, the gust node, self_excited.
+# first section's is U, the time step and steps, the domain, the gust node, the held start, the
+# interpolation, self_excited.
 write_case() {  # dir U seed self_excited
-  /usr/bin/python3 - "$span_file" "$wind_file" "$1" "$2" "$3" "$4" "$dt" "$steps" "$domain" <<'PY'
+  /usr/bin/python3 - "$span_file" "$wind_file" "$1" "$2" "$3" "$4" "$dt" "$steps" "$domain" "$interpolation" <<'PY'
 import os, re, sys
-span, wind, case, U, seed, se, dt, steps, domain = sys.argv[1:]
+span, wind, case, U, seed, se, dt, steps, domain, interpolation = sys.argv[1:]
 text = open(span).read()
 speeds = [float(x) for x in re.findall(r"mean_wind_speed:\s*([0-9.eE+-]+)", text)]
 scale = float(U) / speeds[0]
@@ -140,7 +150,12 @@ w = os.path.join(case, "wind_%s.yaml" % seed)
 text = re.sub(r"(?m)^  wind:.*$", "  wind: " + w, text)
 if "gust:" not in text:
     text += "gust: {source: dds, wind: %s}\n" % w
-text = re.sub(r"(?m)^  initial_history:.*$", "  initial_history: steady", text)
+if re.search(r"(?m)^model:[ \t]*\S", text):
+    sys.exit("buffeting.sh: %s: write its model: settings as a block (one key a line), not inline" % span)
+if not re.search(r"(?m)^model:[ \t]*\n", text):
+    text += "model:\n"
+text = re.sub(r"(?m)^  (initial_history|interpolation):.*\n", "", text)
+text = re.sub(r"(?m)^model:\n", "model:\n  initial_history: steady\n  interpolation: %s\n" % interpolation, text)
 if se == "false":
     text = re.sub(r"(?m)^model:\n", "model:\n  self_excited: false\n", text)
 open(os.path.join(case, "span_%s.yaml" % seed), "w").write(text)

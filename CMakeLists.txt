@@ -145,7 +145,7 @@ target_link_libraries(windloads_tools PUBLIC windloads_aero windloads_span_confi
 idlc_generate(TARGET windloads_idl FILES idl/windloads.idl WARNINGS no-implicit-extensibility)
 
 # Transport: a thin C++ layer over the Cyclone DDS C API.
-windloads_private_library(windloads_dds src/dds/entity.cpp src/dds/topics.cpp)
+windloads_private_library(windloads_dds src/dds/entity.cpp src/dds/topics.cpp src/dds/batch.cpp)
 target_link_libraries(windloads_dds PUBLIC windloads_idl CycloneDDS::ddsc windloads_config)
 
 # The client library for structural solvers (C++), and its C interface (C, Fortran).  Only the

@@ -5,7 +5,19 @@
 # step against the number of section processes (1, 2, 4, 8, 16, 32).  Prints a table, writes
 # DIR/bench.csv and DIR/bench.png.
 #
+# With --realtime instead: fixed-rate runs (the recorder running), rate (100, 500, 1000 Hz) x
+# sections (1, 8, 32; 8 per process, so batched) -> missed ticks %, late loads, tick latency
+# p50/p99/p99.9/max, beside ddsperf ping/pong in the same run, then the 8 sections at 1 kHz with
+# per-section types and batched, alternated; DIR/realtime.csv, DIR/realtime.png (latency
+# histograms); the last line is rt_missed_8x1k=<percent> (batched).
+#
 # Usage: launch_scripts/bench.sh [--steps N] [--counts LIST] [--sections-per-process K] [--domain N] [--out DIR]
+#        launch_scripts/bench.sh --realtime [--seconds S] [--rt-priority N] [--cpus MOTION:SECTIONS:RECORDER]
+#   --realtime     the fixed-rate table above (about 3 minutes with the default 4 s per point)
+#   --seconds S    fixed-rate run length per point (default 4)
+#   --rt-priority N  SCHED_FIFO for the motion node and section processes (span.sh --rt-priority)
+#   --cpus M:S:R   pin the motion node to M, the section processes to S (a list, a,b), the
+#                  recorder to R (span.sh --motion-cpu, --section-cpus, --recorder-cpu)
 #   --steps N      lock-step steps per run (default 5000)
 #   --counts LIST  section counts (default 1,2,4,8,16,32)
 #   --sections-per-process K   sections per windloads-section process in the scaling runs (default 1)
@@ -20,6 +32,9 @@ counts="1,2,4,8,16,32"
 per_process=1
 domain=70
 out=""
+realtime=0
+seconds=4
+rt_args=()
 while (($#)); do
   case "$1" in
     --steps) steps="$2"; shift 2 ;;
@@ -27,12 +42,17 @@ while (($#)); do
     --sections-per-process) per_process="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) windloads_help 13; exit 0 ;;
+    --realtime) realtime=1; shift ;;
+    --seconds) seconds="$2"; shift 2 ;;
+    --rt-priority) rt_args+=(--rt-priority "$2"); shift 2 ;;
+    --cpus) IFS=: read -r c_motion c_sections c_recorder <<<"$2"; rt_args+=(--motion-cpu "$c_motion" --section-cpus "$c_sections" --recorder-cpu "$c_recorder"); shift 2 ;;
+    -h|--help) windloads_help 25; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 windloads_prepare
 out="${out:-$out_root/bench}"
+((realtime)) && [[ "$out" == "$out_root/bench" ]] && out="$out_root/bench_realtime"
 if ! command -v iox-roudi >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq iceoryx >/dev/null || echo "bench.sh: iceoryx not installable: no shared-memory figures" >&2
 fi
@@ -85,6 +105,11 @@ ddsperf_rtt() {  # config -> "p50 p99" round trip (ddsperf prints half of it)
   echo
 }
 
+if ((realtime)); then
+  # shellcheck source=launch_scripts/bench_realtime.sh
+  source "$here/launch_scripts/bench_realtime.sh"
+  exit 0
+fi
 echo "config,sections,steps_per_s,rtt_p50_us,rtt_p99_us,cpu_us_per_section_step,cpu_us_motion_per_step,cpu_us_recorder_per_step,ddsperf_p50_us,ddsperf_p99_us" >"$out/bench.csv"
 printf '%-9s %8s %10s %10s %10s %12s %12s %12s %12s %12s\n' config sections steps/s p50_us p99_us cpu/section motion_cpu recorder_cpu ddsperf_p50 ddsperf_p99
 echo "(cpu in us per step: per section process, the motion node, the recorder)"

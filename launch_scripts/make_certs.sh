@@ -71,10 +71,11 @@ grant() {  # role "published topics" "subscribed topics"
 {
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd"><permissions>'
-  grant section "windloads_load windloads_heartbeat" "windloads_motion windloads_gust windloads_heartbeat"
-  grant motion "windloads_motion windloads_heartbeat" "windloads_load windloads_heartbeat"
-  grant gust "windloads_gust windloads_heartbeat" "windloads_motion windloads_heartbeat"
-  grant recorder "windloads_heartbeat" "windloads_load windloads_heartbeat"
+  # The *_batch topics: sections sharing a process (MotionBatch in, LoadBatch out).
+  grant section "windloads_load windloads_load_batch windloads_heartbeat" "windloads_motion windloads_motion_batch windloads_gust windloads_heartbeat"
+  grant motion "windloads_motion windloads_motion_batch windloads_heartbeat" "windloads_load windloads_load_batch windloads_heartbeat"
+  grant gust "windloads_gust windloads_heartbeat" "windloads_motion windloads_motion_batch windloads_heartbeat"
+  grant recorder "windloads_heartbeat" "windloads_load windloads_load_batch windloads_heartbeat"
   echo '</permissions></dds>'
 } >permissions.xml
 openssl smime -sign -in governance.xml -text -out governance.p7s -signer ca_cert.pem -inkey ca_key.pem

@@ -6,17 +6,25 @@
 # Usage: launch_scripts/span.sh [--span FILE] [--out DIR] [--domain N] [--dds-config FILE]
 #                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
 #                               [--wait-for-restart] [--secure DIR] [--sections-per-process K]
-#                               [--solver "ARGS"]
+#                               [--solver "ARGS"] [--rate HZ] [--latency-report FILE] [--per-section-types]
+#                               [--rt-priority N] [--motion-cpu C] [--section-cpus C,..] [--recorder-cpu C]
 #   --span FILE        span config: a file, or a name (akashi_8, akashi_8_turbulent, or a span of
 #                      yours in $WINDLOADS_CONFIG_PATH/spans; default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
 #   --domain N         DDS domain id (default: the span's)
 #   --dds-config FILE  Cyclone DDS XML (default config/dds/loopback.xml)
-#   --steps N, --pacing MODE   passed to windloads-motion
+#   --steps N, --pacing MODE, --rate HZ, --latency-report FILE, --latency-csv FILE
+#                      passed to windloads-motion
 #   --wait-for-restart passed to windloads-motion: a node that dies (the recorder, the gust
 #                      generator) is waited for while you restart it with --resume
 #   --sections-per-process K   K sections in each windloads-section process (default 1):
-#                      fewer processes, less DDS overhead per step on a big span
+#                      fewer processes, less DDS overhead per step on a big span; such a process
+#                      gets one MotionBatch and sends one LoadBatch per step (--per-section-types:
+#                      one Motion and one Load per section instead, as with K = 1)
+#   --rt-priority N    SCHED_FIFO priority N for the motion node and the section processes, and
+#                      for Cyclone's threads in them (the recorder stays at normal priority)
+#   --motion-cpu C     pin the motion node to CPU C; --section-cpus C,..: the section processes,
+#                      round robin over the list; --recorder-cpu C: the recorder (off the loop's core)
 #   --no-plot          skip the PNG of the recorded loads
 #   --secure DIR       DDS Security with the material of launch_scripts/make_certs.sh DIR
 #                      (config/dds/secure.xml, one identity per node role)
@@ -37,19 +45,27 @@ plot=1
 solver=""
 secure=""
 per_process=1
+section_cpus=()
+record_args=()
+section_rt=()
 while (($#)); do
   case "$1" in
     --span) span="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --domain) domain=(--domain "$2"); shift 2 ;;
     --dds-config) dds_config="$2"; shift 2 ;;
-    --steps|--pacing) motion_args+=("$1" "$2"); shift 2 ;;
+    --steps|--pacing|--rate|--latency-report|--latency-csv) motion_args+=("$1" "$2"); shift 2 ;;
+    --per-section-types) motion_args+=("$1"); shift ;;
+    --rt-priority) motion_args+=(--rt-priority "$2"); section_rt+=(--rt-priority "$2"); shift 2 ;;
+    --motion-cpu) motion_args+=(--cpu "$2"); shift 2 ;;
+    --section-cpus) IFS=, read -r -a section_cpus <<<"$2"; shift 2 ;;
+    --recorder-cpu) record_args+=(--cpu "$2"); shift 2 ;;
     --wait-for-restart) motion_args+=("$1"); shift ;;
     --sections-per-process) per_process="$2"; shift 2 ;;
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
-    -h|--help) windloads_help 26; exit 0 ;;
+    -h|--help) windloads_help 34; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -88,16 +104,19 @@ gust_source=$("$bin/windloads-motion" --span "$span" --gust-source 2> >(grep -v 
 echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
 record_pid=""
 if [[ -z "$solver" ]]; then
-  WINDLOADS_ROLE=recorder "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
+  WINDLOADS_ROLE=recorder "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" "${record_args[@]}" >"$out/logs/record.log" 2>&1 &
   record_pid=$!
   pids+=("$record_pid")
 fi
 [[ "$per_process" =~ ^[1-9][0-9]*$ ]] || { echo "span.sh: --sections-per-process: expected a whole number >= 1" >&2; exit 2; }
 group=()
+n_processes=0
 start_sections() {  # one process for the ids in $group; log section_<first>.log
-  local list
+  local list cpu=()
   list=$(IFS=,; echo "${group[*]}")
-  WINDLOADS_ROLE=section "$bin/windloads-section" --span "$span" --section "$list" "${domain[@]}" >"$out/logs/section_${group[0]}.log" 2>&1 &
+  ((${#section_cpus[@]})) && cpu=(--cpu "${section_cpus[n_processes % ${#section_cpus[@]}]}")
+  n_processes=$((n_processes + 1))
+  WINDLOADS_ROLE=section "$bin/windloads-section" --span "$span" --section "$list" "${domain[@]}" "${section_rt[@]}" "${cpu[@]}" >"$out/logs/section_${group[0]}.log" 2>&1 &
   pids+=($!)
   group=()
 }

@@ -42,6 +42,7 @@ struct Client::Impl {
 
     void beat(windloads_NodeState state) {
         windloads_Heartbeat hb{};
+        hb.group_id = -1;
         hb.node_kind = windloads_NODE_MOTION;
         hb.section_id = -1;
         hb.state = state;

@@ -113,6 +113,8 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
             if (t.has("gust")) span.topics.gust = t.text("gust");
             if (t.has("load")) span.topics.load = t.text("load");
             if (t.has("heartbeat")) span.topics.heartbeat = t.text("heartbeat");
+            if (t.has("motion_batch")) span.topics.motion_batch = t.text("motion_batch");
+            if (t.has("load_batch")) span.topics.load_batch = t.text("load_batch");
             t.finish();
         }
         d.finish();

@@ -17,6 +17,8 @@ struct TopicNames {
     std::string gust = "windloads_gust";
     std::string load = "windloads_load";
     std::string heartbeat = "windloads_heartbeat";
+    std::string motion_batch = "windloads_motion_batch";  // several sections per process (MotionBatch)
+    std::string load_batch = "windloads_load_batch";
 };
 
 enum class Pacing { lock_step, fixed_rate };

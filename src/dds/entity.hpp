@@ -106,6 +106,27 @@ public:
             if (static_cast<std::size_t>(n) < kBatch) return taken;
         }
     }
+    // Takes every available sample with valid data on loan from Cyclone and hands each to f
+    // (the way for types with sequences, which buffers of the caller's would have to own);
+    // returns how many.
+    template <typename F>
+    std::size_t take_each(F&& f) const {
+        constexpr std::size_t kBatch = 16;
+        std::size_t taken = 0;
+        for (;;) {
+            void* buffers[kBatch] = {};
+            dds_sample_info_t infos[kBatch];
+            const dds_return_t n = check(dds_take(handle(), buffers, infos, kBatch, kBatch), "dds_take");
+            for (dds_return_t i = 0; i < n; ++i) {
+                if (infos[i].valid_data) {
+                    f(*static_cast<const T*>(buffers[i]));
+                    ++taken;
+                }
+            }
+            if (n > 0) dds_return_loan(handle(), buffers, n);
+            if (static_cast<std::size_t>(n) < kBatch) return taken;
+        }
+    }
     std::uint32_t matched_writers() const {
         dds_subscription_matched_status_t st;
         check(dds_get_subscription_matched_status(handle(), &st), "dds_get_subscription_matched_status");

@@ -57,6 +57,21 @@ struct TopicDescriptor<windloads_Heartbeat> {
     static Qos qos() { return heartbeat_qos(); }
 };
 
+// The batches (several sections per process) take the QoS of what they carry: MotionBatch
+// motion_qos (keep-last 256 per group), LoadBatch load_qos and, for the section's writer and the
+// recorder's reader, load_writer_qos and recorder_load_reader_qos (kLoadHistoryDepth batches of
+// the group: the same window of steps).
+template <>
+struct TopicDescriptor<windloads_MotionBatch> {
+    static const dds_topic_descriptor_t& get() { return windloads_MotionBatch_desc; }
+    static Qos qos() { return motion_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_LoadBatch> {
+    static const dds_topic_descriptor_t& get() { return windloads_LoadBatch_desc; }
+    static Qos qos() { return load_qos(); }
+};
+
 // Per-section routing of Motion and Gust.  Without it every section node would receive every
 // section's samples: N^2 deliveries per step, which caps a 32-section lock-step at ~70 steps/s on
 // two cores.  A source writes section i's samples in partition "windloads_section_<i>"; section

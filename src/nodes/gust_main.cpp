@@ -111,6 +111,13 @@ int run(int argc, char** argv) {
     const dds::Reader<windloads_Motion> motion_reader(node.participant, node.motion(), dds::all_sections_reader_qos<windloads_Motion>());
     const dds::ReadCondition motion_ready(motion_reader);
     node.waitset.attach(motion_ready, 2);
+    // Sections that share a process get their motions in batches: followed the same way.
+    dds::Qos batch_qos = dds::TopicDescriptor<windloads_MotionBatch>::qos();
+    const char* batch_partitions[] = {"windloads_group_*"};
+    dds_qset_partition(batch_qos.get(), 1, batch_partitions);
+    const dds::Reader<windloads_MotionBatch> batch_reader(node.participant, node.motion_batch(), batch_qos);
+    const dds::ReadCondition batch_ready(batch_reader);
+    node.waitset.attach(batch_ready, 3);
     auto hb = nodes::heartbeat(windloads_NODE_GUST, -1, windloads_NODE_STARTING);
     node.heartbeat_writer.write(hb);
 
@@ -150,6 +157,7 @@ int run(int argc, char** argv) {
     while (!signal.requested() && n < last) {
         motions.clear();
         motion_reader.take(motions);
+        dds::take_unbatched(batch_reader, motions);
         for (const auto& m : motions) {
             if (std::isfinite(m.time)) motion_time = std::max(motion_time, m.time);
         }

@@ -51,10 +51,14 @@ Options:
   --wait-for-restart     lock-step: when a section, the gust generator or the recorder loses its
                          heartbeat, keep waiting (up to the timeout) for it to come back (restarted
                          with --resume) instead of stopping at once
+  --per-section-types   one Motion per section even to sections that share a process (which then
+                         answer with plain Loads too); by default such sections, whose heartbeat
+                         names their process's group, get one MotionBatch per process per step
   --inject-nan STEP      fault test: at STEP, send every section a NaN sample before the real one
   --latency-csv FILE     write the round trip of every step [s] to FILE
   --latency-report FILE  fixed rate: write the summary (counts, p50, p90, p99, p99.9, max) to FILE
-  --rt-priority N        SCHED_FIFO at priority N when permitted
+  --rt-priority N        SCHED_FIFO at priority N when permitted, Cyclone's threads too
+  --dds-rt-priority N    Cyclone's threads (receive, delivery, events) at N instead (0: inherited)
   --cpu N                pin to CPU N when permitted
   --mlock                lock all memory when permitted
   --domain N             DDS domain id (default: the span's dds.domain_id)
@@ -74,8 +78,8 @@ int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
     const nodes::Args args(argc, argv, kUsage,
                            {"--span", "--steps", "--pacing", "--rate", "--inject-nan", "--latency-csv", "--latency-report", "--domain",
-                            "--dds-config", "--rt-priority", "--cpu"},
-                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source", "--mlock", "--wait-for-restart"});
+                            "--dds-config", "--rt-priority", "--cpu", "--dds-rt-priority"},
+                           {"--wait-recorder", "--quiet", "--list-sections", "--gust-source", "--mlock", "--wait-for-restart", "--per-section-types"});
     const auto span = nodes::load_span(args);
     if (args.has("--gust-source")) {
         std::printf("%s\n", span.gust_from_dds ? "dds" : "none");
@@ -100,14 +104,18 @@ int run(int argc, char** argv) {
     const bool quiet = args.has("--quiet");
 
     nodes::configure_realtime("windloads-motion", static_cast<int>(args.integer("--rt-priority", 0)),
-                              static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
+                              static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"),
+                              static_cast<int>(args.integer("--dds-rt-priority", -1)));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     std::vector<int> ids;
     for (const auto& sec : span.sections) ids.push_back(sec.id);
-    const dds::SectionWriters<windloads_Motion> motion_writer(node.participant, node.motion(), ids);
-    const dds::Reader<windloads_Load> load_reader(node.participant, node.load());
-    const dds::ReadCondition load_ready(load_reader);
-    node.waitset.attach(load_ready, 2);
+    // Plain Motion per section, or one MotionBatch per group of sections sharing a process (their
+    // heartbeats name the group); loads come back in the same kind.
+    dds::MotionOut motion_writer(node.participant, node.motion(), ids);
+    const dds::LoadIn load_reader(node.participant, node.load(), node.load_batch(), dds::load_qos());
+    load_reader.attach(node.waitset, 2);
+    const bool per_section_types = args.has("--per-section-types");
+    std::map<int, int> group_of;  // section -> its process's group (from its heartbeats), before the run
     const auto& waitset = node.waitset;
     const auto& hb_writer = node.heartbeat_writer;
     const auto& hb_reader = node.heartbeat_reader;
@@ -159,6 +167,11 @@ int run(int argc, char** argv) {
                 last_beat[b.section_id] = now;
             }
             if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING) alive.insert(b.section_id);
+            if (b.node_kind == windloads_NODE_SECTION && hb.state == windloads_NODE_STARTING && !per_section_types && b.group_id >= 0 &&
+                span.section(b.section_id) && !group_of.count(b.section_id)) {
+                group_of[b.section_id] = b.group_id;
+                motion_writer.set_group(b.section_id, b.group_id, node.participant, node.motion_batch());
+            }
             if (b.node_kind == windloads_NODE_RECORDER) recorder_beat = now, recorded_through = b.last_step;
             if (b.node_kind == windloads_NODE_RECORDER && b.state == windloads_NODE_RUNNING) recorder_alive = true;
             if (b.node_kind == windloads_NODE_GUST) gust_beat = now;
@@ -177,7 +190,7 @@ int run(int argc, char** argv) {
         beat_if_due();
         read_beats();
         return alive.size() >= n_sections && recorder_alive && gust_alive && motion_writer.unmatched() == 0 &&
-               load_reader.matched_writers() >= n_sections;
+               load_reader.matched_writers() >= n_sections && load_reader.matched_batch_writers() >= motion_writer.groups();
     });
     if (signal.requested()) return nodes::kExitOk;
     if (!discovered) {
@@ -225,6 +238,7 @@ int run(int argc, char** argv) {
             }
             motion_writer.write(sample);
         }
+        motion_writer.flush();  // one MotionBatch per group
         hb.last_step = step;
         hb.samples_published += static_cast<long long>(n_sections);
     };
@@ -255,6 +269,7 @@ int run(int argc, char** argv) {
             for (long long k = std::max(0LL, std::min<long long>(r.last_committed + 1, step)); k <= step; ++k) {
                 motion_writer.write(motion_sample(*s, k));
             }
+            motion_writer.flush();
         }
     };
     // Waits until ready(); returns "" then, else why not: the peers that lost their heartbeat
@@ -455,10 +470,10 @@ int run(int argc, char** argv) {
         }
     }
     std::printf("summary steps=%ld sections=%zu seconds=%.3f steps_per_s=%.1f rtt_p50_us=%.1f rtt_p90_us=%.1f "
-                "rtt_p99_us=%.1f rtt_max_us=%.1f cpu_s=%.3f\n",
+                "rtt_p99_us=%.1f rtt_max_us=%.1f cpu_s=%.3f wakeups=%lld batches=%zu\n",
                 n, n_sections, seconds, static_cast<double>(n) / seconds, 1e6 * round_trips.percentile(50),
                 1e6 * round_trips.percentile(90), 1e6 * round_trips.percentile(99),
-                1e6 * round_trips.percentile(100), nodes::process_cpu_seconds());
+                1e6 * round_trips.percentile(100), nodes::process_cpu_seconds(), nodes::process_wakeups(), motion_writer.groups());
     // Give the last heartbeat time to reach the others (reliable, but the process is about to go).
     nodes::wait_until(waitset, signal, 0.3, [] { return false; });
     return nodes::kExitOk;

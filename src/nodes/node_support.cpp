@@ -47,6 +47,7 @@ windloads_Heartbeat heartbeat(windloads_NodeKind kind, int section_id, windloads
     hb.section_id = section_id;
     hb.state = state;
     hb.last_step = -1;
+    hb.group_id = -1;
     return hb;
 }
 
@@ -61,6 +62,10 @@ const dds::Topic<T>& created(std::optional<dds::Topic<T>>& topic, const dds::Par
 const dds::Topic<windloads_Motion>& NodeContext::motion() { return created(motion_topic, participant, names.motion); }
 const dds::Topic<windloads_Gust>& NodeContext::gust() { return created(gust_topic, participant, names.gust); }
 const dds::Topic<windloads_Load>& NodeContext::load() { return created(load_topic, participant, names.load); }
+const dds::Topic<windloads_MotionBatch>& NodeContext::motion_batch() {
+    return created(motion_batch_topic, participant, names.motion_batch);
+}
+const dds::Topic<windloads_LoadBatch>& NodeContext::load_batch() { return created(load_batch_topic, participant, names.load_batch); }
 
 void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();
@@ -139,7 +144,18 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
-void configure_realtime(const char* who, int priority, int cpu, bool lock_memory) {
+std::string dds_threads_fragment(int priority) {
+    // recv: the receive thread; dq.*: delivery queues; tev:
+    // timed events (heartbeats, retransmits, acknowledgements).
+    std::string xml = "<Threads>";
+    for (const char* name : {"recv", "dq.user", "dq.builtins", "tev"}) {
+        xml += std::string("<Thread name=\"") + name + "\"><Scheduling><Class>realtime</Class><Priority>" + std::to_string(priority) +
+               "</Priority></Scheduling></Thread>";
+    }
+    return xml + "</Threads>";
+}
+
+void configure_realtime(const char* who, int priority, int cpu, bool lock_memory, int dds_priority) {
     if (lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
         std::fprintf(stderr, "%s: mlockall not permitted (%s): memory stays pageable\n", who, std::strerror(errno));
     }
@@ -157,6 +173,10 @@ void configure_realtime(const char* who, int priority, int cpu, bool lock_memory
         if (sched_setscheduler(0, SCHED_FIFO, &p) != 0) {
             std::fprintf(stderr, "%s: SCHED_FIFO priority %d not permitted (%s): normal scheduling\n", who, priority,
                          std::strerror(errno));
+        } else if (dds_priority != 0) {
+            const char* uri = std::getenv("CYCLONEDDS_URI");
+            const std::string more = dds_threads_fragment(dds_priority < 0 ? priority : dds_priority);
+            setenv("CYCLONEDDS_URI", (uri && *uri ? std::string(uri) + "," + more : more).c_str(), 1);
         }
     }
 }
@@ -166,6 +186,12 @@ double process_cpu_seconds() {
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
            1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+long long process_wakeups() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<long long>(usage.ru_nvcsw);
 }
 
 double now_seconds() {

@@ -12,6 +12,7 @@
 #include "windloads/aero/section_model.hpp"
 #include "cli/args.hpp"
 #include "config/span.hpp"
+#include "dds/batch.hpp"
 #include "dds/entity.hpp"
 #include "dds/topics.hpp"
 
@@ -37,12 +38,16 @@ struct NodeContext {
     const dds::Topic<windloads_Motion>& motion();
     const dds::Topic<windloads_Gust>& gust();
     const dds::Topic<windloads_Load>& load();
+    const dds::Topic<windloads_MotionBatch>& motion_batch();
+    const dds::Topic<windloads_LoadBatch>& load_batch();
 
     config::TopicNames names;
     dds::Participant participant;
     std::optional<dds::Topic<windloads_Motion>> motion_topic;
     std::optional<dds::Topic<windloads_Gust>> gust_topic;
     std::optional<dds::Topic<windloads_Load>> load_topic;
+    std::optional<dds::Topic<windloads_MotionBatch>> motion_batch_topic;
+    std::optional<dds::Topic<windloads_LoadBatch>> load_batch_topic;
     dds::Topic<windloads_Heartbeat> heartbeat;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;
@@ -89,10 +94,19 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
 
 // Real-time settings, each optional: SCHED_FIFO at priority (> 0), pinned to cpu (>= 0), all
 // memory locked.  What is not permitted is said in one line on stderr; the run goes on without it.
-void configure_realtime(const char* who, int priority, int cpu, bool lock_memory);
+// With SCHED_FIFO, Cyclone's own threads (receive, delivery, timed events) are given it too, at
+// dds_priority (-1: the node's; 0: left as they are created), through the Threads settings of
+// the Cyclone configuration (appended to $CYCLONEDDS_URI): call it before the participant.
+void configure_realtime(const char* who, int priority, int cpu, bool lock_memory, int dds_priority = -1);
+
+// The Cyclone configuration fragment that schedules its threads SCHED_FIFO at priority.
+std::string dds_threads_fragment(int priority);
 
 // CPU time (user + system) this process has used [s].
 double process_cpu_seconds();
+
+// Times this process has blocked and been woken again (voluntary context switches, all threads).
+long long process_wakeups();
 
 // Seconds on the steady clock.
 double now_seconds();

@@ -48,6 +48,8 @@ Options:
   --domain N          DDS domain id (default: the span's dds.domain_id)
   --dds-config NAME|FILE  Cyclone DDS XML, or a name (loopback, shm, multihost, secure)
                       (default: $CYCLONEDDS_URI, else the shipped loopback.xml)
+  --rt-priority N     SCHED_FIFO at priority N when permitted (Cyclone's threads too)
+  --cpu N             pin to CPU N when permitted (keep the recorder off the loop's core)
   --help              this text
 
 Exit status: 0 complete, 1 DDS or I/O failure, 2 bad option or config, 4 steps missing or duplicated.
@@ -116,7 +118,7 @@ tools::RecordedLoad recorded(const windloads_Load& l) {
 
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;
-    const nodes::Args args(argc, argv, kUsage, {"--span", "--out", "--sections", "--domain", "--dds-config"}, {"--resume"});
+    const nodes::Args args(argc, argv, kUsage, {"--span", "--out", "--sections", "--domain", "--dds-config", "--rt-priority", "--cpu"}, {"--resume"});
     const auto span = nodes::load_span(args);
     const fs::path out = args.required("--out");
     fs::create_directories(out);
@@ -149,10 +151,12 @@ int run(int argc, char** argv) {
         if (!r.file) throw std::runtime_error("cannot write " + path.string());
     }
 
+    nodes::configure_realtime("windloads-record", static_cast<int>(args.integer("--rt-priority", 0)),
+                              static_cast<int>(args.integer("--cpu", -1)), false);
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
-    const dds::Reader<windloads_Load> load_reader(node.participant, node.load(), dds::recorder_load_reader_qos());
-    const dds::ReadCondition load_ready(load_reader);
-    node.waitset.attach(load_ready, 2);
+    // Plain Loads and LoadBatch entries (sections sharing a process), recorded the same way.
+    const dds::LoadIn load_reader(node.participant, node.load(), node.load_batch(), dds::recorder_load_reader_qos());
+    load_reader.attach(node.waitset, 2);
     const auto& waitset = node.waitset;
     const auto& hb_writer = node.heartbeat_writer;
     const auto& hb_reader = node.heartbeat_reader;
@@ -218,7 +222,7 @@ int run(int argc, char** argv) {
     }
     if (!source.finished()) std::printf("  stopped before the motion source finished\n");
     std::printf("record %s\n", ok ? "complete" : "INCOMPLETE");
-    std::printf("windloads-record: cpu_s=%.3f\n", nodes::process_cpu_seconds());
+    std::printf("windloads-record: cpu_s=%.3f wakeups=%lld\n", nodes::process_cpu_seconds(), nodes::process_wakeups());
     return ok ? nodes::kExitOk : nodes::kExitIncomplete;
 }
 

@@ -50,7 +50,9 @@ Options:
   --span NAME|FILE    span configuration: a file, or a name (akashi_8) looked up in the current
                       folder, $WINDLOADS_CONFIG_PATH and the shipped configs
   --section ID[,ID..] the section(s) of the span this process serves (one process for several
-                      sections saves the per-process cost of DDS on a big span)
+                      sections saves the per-process cost of DDS on a big span; they are then
+                      served in batches too: one MotionBatch in and one LoadBatch out per tick
+                      for the whole process, group = the first id, announced in the heartbeat)
   --domain N          DDS domain id (default: the span's dds.domain_id)
   --dds-config NAME|FILE  Cyclone DDS XML, or a name (loopback, shm, multihost, secure)
                       (default: $CYCLONEDDS_URI, else the shipped loopback.xml)
@@ -58,7 +60,8 @@ Options:
                       with several sections)
   --checkpoint-every N  committed steps between checkpoints (default 1)
   --resume            start from the checkpoint FILE if it exists
-  --rt-priority N     SCHED_FIFO at priority N when permitted
+  --rt-priority N     SCHED_FIFO at priority N when permitted, Cyclone's threads too
+  --dds-rt-priority N Cyclone's threads (receive, delivery, events) at N instead (0: inherited)
   --cpu N             pin to CPU N when permitted
   --mlock             lock all memory when permitted
   --help              this text
@@ -82,7 +85,12 @@ struct HostedSection {
     // A writer of its own, as a section alone would have: a source and a recorder count the
     // matched Load writers to know that every section is there.
     std::unique_ptr<dds::Writer<windloads_Load>> load_writer;
-    std::deque<windloads_Motion> pending;
+    // Waiting motions, each with how it came (in a batch: answered in the process's LoadBatch).
+    struct Pending {
+        windloads_Motion motion;
+        bool batched;
+    };
+    std::deque<Pending> pending;
     double front_since = 0.0;  // when the first pending motion began to wait
 };
 
@@ -102,7 +110,7 @@ std::string checkpoint_of(const std::string& pattern, int id, bool several) {
 int run(int argc, char** argv) {
     dds::ShutdownSignal signal;  // before any thread starts
     const nodes::Args args(argc, argv, kUsage,
-                           {"--span", "--section", "--domain", "--dds-config", "--checkpoint", "--checkpoint-every", "--rt-priority", "--cpu"},
+                           {"--span", "--section", "--domain", "--dds-config", "--checkpoint", "--checkpoint-every", "--rt-priority", "--cpu", "--dds-rt-priority"},
                            {"--resume", "--mlock"});
     const auto span = nodes::load_span(args);
     if (!args.has("--section")) throw nodes::UsageError("missing --section (see --help)");
@@ -142,7 +150,8 @@ int run(int argc, char** argv) {
     };
 
     nodes::configure_realtime("windloads-section", static_cast<int>(args.integer("--rt-priority", 0)),
-                              static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"));
+                              static_cast<int>(args.integer("--cpu", -1)), args.has("--mlock"),
+                              static_cast<int>(args.integer("--dds-rt-priority", -1)));
     nodes::NodeContext node(span, nodes::domain_of(args, span), signal);
     std::intptr_t attach_id = 2;
     for (auto& h : hosted) {
@@ -151,6 +160,22 @@ int run(int argc, char** argv) {
                                                                            dds::section_reader_qos<windloads_Motion>(h->config.id));
         h->motion_ready = std::make_unique<dds::ReadCondition>(*h->motion_reader);
         node.waitset.attach(*h->motion_ready, attach_id++);
+    }
+    // Several sections: one MotionBatch reader for the process (its group's partition) and one
+    // LoadBatch writer; a motion is answered in the kind it came in.
+    const int group = ids.size() > 1 ? ids.front() : -1;
+    std::unique_ptr<dds::Reader<windloads_MotionBatch>> batch_reader;
+    std::unique_ptr<dds::ReadCondition> batch_ready;
+    std::unique_ptr<dds::BatchWriter<windloads_LoadBatch>> batch_out;
+    if (group >= 0) {
+        dds::Qos q = dds::TopicDescriptor<windloads_MotionBatch>::qos();
+        const std::string partition = dds::group_partition(group);
+        dds_qset_partition1(q.get(), partition.c_str());
+        batch_reader = std::make_unique<dds::Reader<windloads_MotionBatch>>(node.participant, node.motion_batch(), q);
+        batch_ready = std::make_unique<dds::ReadCondition>(*batch_reader);
+        node.waitset.attach(*batch_ready, attach_id++);
+        batch_out = std::make_unique<dds::BatchWriter<windloads_LoadBatch>>(node.participant, node.load_batch(), group,
+                                                                            dds::load_writer_qos());
     }
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
     std::unique_ptr<dds::ReadCondition> gust_ready;
@@ -178,8 +203,13 @@ int run(int argc, char** argv) {
 
     nodes::MotionSourceWatch source;
     double next_heartbeat = 0.0;
-    std::vector<windloads_Motion> motions;
-    for (auto& h : hosted) h->service.counters() = nodes::heartbeat(windloads_NODE_SECTION, h->config.id, windloads_NODE_RUNNING);
+    std::vector<windloads_Motion> motions, batched;
+    motions.reserve(256);
+    batched.reserve(dds::kBatchMax * 4);
+    for (auto& h : hosted) {
+        h->service.counters() = nodes::heartbeat(windloads_NODE_SECTION, h->config.id, windloads_NODE_RUNNING);
+        h->service.counters().group_id = group;
+    }
 
     // Motions in arrival order, per section.  One that needs a gust waits for the sample covering
     // its time (the generator may be late, or restarting): the load is never computed with a
@@ -191,7 +221,7 @@ int run(int argc, char** argv) {
     };
     auto handle_pending = [&](HostedSection& h) {
         while (!h.pending.empty()) {
-            const windloads_Motion& m = h.pending.front();
+            const windloads_Motion& m = h.pending.front().motion;
             std::uint32_t extra = 0;
             double u = 0.0, w = 0.0;
             if (needs_gust(m)) {  // a commit reuses its trial's gust, a rollback needs none
@@ -209,7 +239,8 @@ int run(int argc, char** argv) {
             }
             if (const auto load = h.service.handle(m, u, w, extra)) {
                 save(h, false);  // the committed state is on disk before its load goes out
-                h.load_writer->write(*load);
+                if (h.pending.front().batched) batch_out->add(*load);
+                else h.load_writer->write(*load);
             }
             h.pending.pop_front();
             h.front_since = nodes::now_seconds();
@@ -238,19 +269,39 @@ int run(int argc, char** argv) {
         }
         waitset.wait(static_cast<dds_duration_t>(wait_s * 1e9));
         drain_gusts();
+        // Batches are taken when no hosted section has a motion waiting (for its gust): what a
+        // stalled process has not taken stays in the reader, the newest 256 (as for one section).
+        if (batch_reader && std::all_of(hosted.begin(), hosted.end(), [](const auto& h) { return h->pending.empty(); })) {
+            batched.clear();
+            dds::take_unbatched(*batch_reader, batched);
+            const double now_taken = nodes::now_seconds();
+            for (const auto& m : batched) {
+                HostedSection* to = nullptr;
+                for (auto& h : hosted) {
+                    if (h->config.id == m.section_id) to = h.get();
+                }
+                if (!to) {
+                    ++hosted.front()->service.counters().unknown_section;
+                    continue;
+                }
+                if (to->pending.empty()) to->front_since = now_taken;
+                to->pending.push_back({m, true});
+            }
+        }
         for (std::size_t k = 0; k < hosted.size(); ++k) {
             auto& h = *hosted[k];
             if (h.pending.empty()) {
                 motions.clear();
                 h.motion_reader->take(motions);
                 for (const auto& m : motions) {
-                    if (m.section_id == h.config.id) h.pending.push_back(m);
+                    if (m.section_id == h.config.id) h.pending.push_back({m, false});
                     else if (k == 0 && !span.section(m.section_id)) ++h.service.counters().unknown_section;  // counted once
                 }
                 h.front_since = nodes::now_seconds();
             }
             handle_pending(h);
         }
+        if (batch_out) batch_out->flush();  // one LoadBatch for what this wakeup answered
         source.take(hb_reader);
         if (source.done(all_done())) break;
     }
@@ -261,8 +312,8 @@ int run(int argc, char** argv) {
         hb.last_step = h->service.last_committed_step();
         hb_writer.write(hb);
         if (hosted.size() == 1) {
-            std::fprintf(stderr, "windloads-section %d: %lld samples, cpu_s=%.3f\n", h->config.id,
-                         static_cast<long long>(hb.samples_received), nodes::process_cpu_seconds());
+            std::fprintf(stderr, "windloads-section %d: %lld samples, cpu_s=%.3f wakeups=%lld\n", h->config.id,
+                         static_cast<long long>(hb.samples_received), nodes::process_cpu_seconds(), nodes::process_wakeups());
         } else {
             std::fprintf(stderr, "windloads-section %d: %lld samples\n", h->config.id, static_cast<long long>(hb.samples_received));
         }
@@ -274,7 +325,10 @@ int run(int argc, char** argv) {
                          static_cast<long long>(hb.step_gaps), static_cast<long long>(hb.unknown_section));
         }
     }
-    if (hosted.size() > 1) std::fprintf(stderr, "windloads-section %s: cpu_s=%.3f\n", args.value("--section").c_str(), nodes::process_cpu_seconds());
+    if (hosted.size() > 1) {
+        std::fprintf(stderr, "windloads-section %s: cpu_s=%.3f wakeups=%lld\n", args.value("--section").c_str(), nodes::process_cpu_seconds(),
+                     nodes::process_wakeups());
+    }
     return nodes::kExitOk;
 }
 

@@ -76,6 +76,12 @@ struct ClientOptions {
     std::string heartbeat_topic = "windloads_heartbeat";
     double timeout = 30.0;          // [s] for every call
     double resend_interval = 1.0;   // [s]
+    // Sections that share a process (their heartbeats name its group) get one MotionBatch per
+    // call for the process and answer with one LoadBatch, once wait_for_sections() has seen
+    // them; false: one Motion per section (answered with plain Loads).
+    bool batches = true;
+    std::string motion_batch_topic = "windloads_motion_batch";
+    std::string load_batch_topic = "windloads_load_batch";
 };
 
 class WINDLOADS_CLIENT_API ClientTimeout : public std::runtime_error {

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
+#include "dds/batch.hpp"
 #include "dds/topics.hpp"
 
 namespace windloads {
@@ -23,19 +25,19 @@ struct Client::Impl {
           participant((dds::select_configuration(o.dds_config), static_cast<dds_domainid_t>(o.domain))),
           motion_topic(participant, o.motion_topic),
           load_topic(participant, o.load_topic),
+          load_batch_topic(participant, o.load_batch_topic),
           heartbeat_topic(participant, o.heartbeat_topic),
           motion_writer(participant, motion_topic, sections),
-          load_reader(participant, load_topic),
+          load_reader(participant, load_topic, load_batch_topic, dds::load_qos()),
           heartbeat_writer(participant, heartbeat_topic),
           heartbeat_reader(participant, heartbeat_topic),
           waitset(participant),
-          load_ready(load_reader),
           heartbeat_ready(heartbeat_reader) {
         if (sections.empty()) throw std::invalid_argument("a client needs at least one section");
         if (std::set<int>(sections.begin(), sections.end()).size() != sections.size()) {
             throw std::invalid_argument("a section is named twice");
         }
-        waitset.attach(load_ready, 1);
+        load_reader.attach(waitset, 1);
         waitset.attach(heartbeat_ready, 2);
         beat(windloads_NODE_RUNNING);
     }
@@ -58,6 +60,7 @@ struct Client::Impl {
         const int iteration = samples.front().iteration;
         std::map<int, windloads_Load> replies;
         for (const auto& s : samples) motion_writer.write(s);
+        motion_writer.flush();
         const double start = now();
         double last_send = start;
         std::vector<windloads_Load> loads;
@@ -86,6 +89,7 @@ struct Client::Impl {
                 for (const auto& s : samples) {
                     if (!replies.count(s.section_id)) motion_writer.write(s);
                 }
+                motion_writer.flush();
                 last_send = t;
             }
             if (t - last_beat > 1.0) beat(windloads_NODE_RUNNING);
@@ -120,13 +124,15 @@ struct Client::Impl {
     dds::Participant participant;
     dds::Topic<windloads_Motion> motion_topic;
     dds::Topic<windloads_Load> load_topic;
+    dds::Topic<windloads_LoadBatch> load_batch_topic;
     dds::Topic<windloads_Heartbeat> heartbeat_topic;
-    dds::SectionWriters<windloads_Motion> motion_writer;
-    dds::Reader<windloads_Load> load_reader;
+    std::optional<dds::Topic<windloads_MotionBatch>> motion_batch_topic;  // made when a group is seen
+    dds::MotionOut motion_writer;
+    dds::LoadIn load_reader;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;
     dds::WaitSet waitset;
-    dds::ReadCondition load_ready, heartbeat_ready;
+    dds::ReadCondition heartbeat_ready;
     long long last_committed = -1;
     std::vector<windloads_Motion> last_trial;  // per section, to resend to a node that lost it
     double last_beat = 0.0;
@@ -150,13 +156,17 @@ void Client::wait_for_sections(double timeout_seconds) {
     const double start = now();
     std::vector<windloads_Heartbeat> beats;
     while (alive.size() < m.sections.size() || m.motion_writer.unmatched() > 0 ||
-           m.load_reader.matched_writers() < m.sections.size()) {
+           m.load_reader.matched_writers() < m.sections.size() || m.load_reader.matched_batch_writers() < m.motion_writer.groups()) {
         beats.clear();
         m.heartbeat_reader.take(beats);
         for (const auto& b : beats) {
             if (b.node_kind == windloads_NODE_SECTION && b.state == windloads_NODE_RUNNING &&
                 std::find(m.sections.begin(), m.sections.end(), b.section_id) != m.sections.end()) {
                 alive.insert(b.section_id);
+                if (m.options.batches && b.group_id >= 0 && !m.motion_writer.batched(b.section_id)) {
+                    if (!m.motion_batch_topic) m.motion_batch_topic.emplace(m.participant, m.options.motion_batch_topic);
+                    m.motion_writer.set_group(b.section_id, b.group_id, m.participant, *m.motion_batch_topic);
+                }
             }
         }
         if (now() - start > timeout_seconds) {

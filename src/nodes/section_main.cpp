@@ -203,6 +203,7 @@ int run(int argc, char** argv) {
 
     nodes::MotionSourceWatch source;
     double next_heartbeat = 0.0;
+    long long batches_in = 0;  // wakeups that took batched motions
     std::vector<windloads_Motion> motions, batched;
     motions.reserve(256);
     batched.reserve(dds::kBatchMax * 4);
@@ -273,7 +274,7 @@ int run(int argc, char** argv) {
         // stalled process has not taken stays in the reader, the newest 256 (as for one section).
         if (batch_reader && std::all_of(hosted.begin(), hosted.end(), [](const auto& h) { return h->pending.empty(); })) {
             batched.clear();
-            dds::take_unbatched(*batch_reader, batched);
+            batches_in += dds::take_unbatched(*batch_reader, batched) > 0 ? 1 : 0;
             const double now_taken = nodes::now_seconds();
             for (const auto& m : batched) {
                 HostedSection* to = nullptr;
@@ -326,8 +327,8 @@ int run(int argc, char** argv) {
         }
     }
     if (hosted.size() > 1) {
-        std::fprintf(stderr, "windloads-section %s: cpu_s=%.3f wakeups=%lld\n", args.value("--section").c_str(), nodes::process_cpu_seconds(),
-                     nodes::process_wakeups());
+        std::fprintf(stderr, "windloads-section %s: cpu_s=%.3f wakeups=%lld batched_takes=%lld\n", args.value("--section").c_str(),
+                     nodes::process_cpu_seconds(), nodes::process_wakeups(), batches_in);
     }
     return nodes::kExitOk;
 }

@@ -171,3 +171,47 @@ TEST(Batches, SecuredSpanServesSectionsInBatches) {
     EXPECT_TRUE(Process::exited_with(sections.wait(60), 0)) << sections.log();
     fs::remove_all(dir);
 }
+
+TEST(Batches, SolverDrivingSectionsOfOneProcessInBatchesEqualsTheInProcessRunBitForBit) {
+    // The client library (windloads-solver, implicit coupling: trials, commits) sends the three
+    // sections of one process one MotionBatch per call: the same run as in-process, bit for bit.
+    const fs::path dir = fs::temp_directory_path() / ("windloads_batch_solver_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const auto span = dir / "span.yaml";
+    {
+        std::ofstream out(span);
+        out << "name: batch_solver\ndds: {domain_id: 205}\ntime_step: 0.01\nsteps: 300\n"
+            << "motion: {kind: harmonic, amplitude: 0, frequency_hz: 1}\nsections:\n";
+        const char* decks[] = {"tsurumi", "akashi", "tsurumi"};
+        const double speeds[] = {120.0, 40.0, 100.0};
+        for (int id = 1; id <= 3; ++id) {
+            out << "  - {id: " << id << ", y: " << 50 * id << ", deck: " << kConfig << "/decks/" << decks[id - 1]
+                << ".yaml, influence_length: 1, mean_wind_speed: " << speeds[id - 1] << "}\n";
+        }
+    }
+    std::ofstream(dir / "modes.yaml") << "name: two modes over three sections\nmass: 20000\ninertia: 1.8e6\nmodes:\n"
+                                      << "  - {name: bending, frequency_hz: 0.3, damping: 0.005, shape: {y: [0, 200], heave: [0.2, 1.0]}}\n"
+                                      << "  - {name: torsion, frequency_hz: 0.8, damping: 0.005,\n"
+                                      << "     shape: {y: [0, 100, 200], heave: [0, 0.05, 0], pitch: [0.3, 1.0, 0.6]}}\n";
+    const std::string loopback = kConfig + "/dds/loopback.xml";
+    auto solver = [&](const std::string& out, std::vector<std::string> more) {
+        std::vector<std::string> a{kBin + "/windloads-solver", "--span", span.string(), "--structure", (dir / "modes.yaml").string(),
+                                   "--initial-modes", "0.02,0.01", "--out", (dir / out).string(), "--dds-config", loopback};
+        a.insert(a.end(), more.begin(), more.end());
+        return a;
+    };
+    Process sections({kBin + "/windloads-section", "--span", span.string(), "--section", "1,2,3", "--dds-config", loopback},
+                     (dir / "sections.log").string());
+    Process net(solver("net.csv", {}), (dir / "net.log").string());
+    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
+    Process local(solver("local.csv", {"--in-process"}), (dir / "local.log").string());
+    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
+    EXPECT_EQ(test_support::read_text((dir / "net.csv").string()), test_support::read_text((dir / "local.csv").string()));
+    ASSERT_TRUE(Process::exited_with(sections.wait(60), 0)) << sections.log();
+    const std::string log = sections.log();
+    const auto at = log.find("batched_takes=");
+    ASSERT_NE(at, std::string::npos) << log;
+    EXPECT_GT(std::stol(log.substr(at + 14)), 0) << log;  // the motions came in batches
+    fs::remove_all(dir);
+}

@@ -6,7 +6,7 @@
 # DIR/bench.csv and DIR/bench.png.
 #
 # With --realtime instead: fixed-rate runs (the recorder running), rate (100, 500, 1000 Hz) x
-# sections (1, 8, 32; 8 per process, so batched) -> missed ticks %, late loads, tick latency
+# sections (1, 8, 32; all in one process, so batched) -> missed ticks %, late loads, tick latency
 # p50/p99/p99.9/max, beside ddsperf ping/pong in the same run, then the 8 sections at 1 kHz with
 # per-section types and batched, alternated; DIR/realtime.csv, DIR/realtime.png (latency
 # histograms); the last line is rt_missed_8x1k=<percent> (batched).
@@ -53,7 +53,7 @@ done
 windloads_prepare
 out="${out:-$out_root/bench}"
 ((realtime)) && [[ "$out" == "$out_root/bench" ]] && out="$out_root/bench_realtime"
-if ! command -v iox-roudi >/dev/null; then
+if ((!realtime)) && ! command -v iox-roudi >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq iceoryx >/dev/null || echo "bench.sh: iceoryx not installable: no shared-memory figures" >&2
 fi
 mkdir -p "$out"

@@ -18,7 +18,8 @@ rt_span_of() {  # sections rate -> span file
 rt_run() {  # sections rate label [span.sh options] -> appends a row to realtime.csv, prints it
   local n=$1 rate=$2 label=$3
   shift 3
-  local k=$((n < 8 ? n : 8)) ticks=$((rate * seconds)) log="$out/rt_${label}_${n}x${rate}"
+  rt_runs=$((rt_runs + 1))
+  local k=$n ticks=$((rate * seconds)) log="$out/rt_${rt_runs}_${label}_${n}x${rate}"
   rm -rf "$log"
   WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" --span "$(rt_span_of "$n" "$rate")" --out "$log" \
     --no-plot --pacing fixed_rate --rate "$rate" --steps "$ticks" --sections-per-process "$k" \
@@ -31,20 +32,26 @@ rt_run() {  # sections rate label [span.sh options] -> appends a row to realtime
   p50=$(get p50_us); p99=$(get p99_us); p999=$(get p999_us); max=$(get max_us)
   local pct
   pct=$(awk -v m="${missed:-nan}" -v t="$ticks" 'BEGIN { if (m == "nan" || m == "") print "nan"; else printf "%.2f", 100 * m / t }')
-  local wake_motion wake_sections cpu_sections
+  local wake_motion wake_sections cpu_sections cpu_motion cpu_recorder wake_recorder
+  cpu_motion=$(sed -n 's/^summary .* cpu_s=\([0-9.]*\).*/\1/p' "$log.txt" | awk -v t="$ticks" '{ printf "%.1f", 1e6 * $1 / t }')
+  cpu_recorder=$(sed -n 's/^windloads-record: cpu_s=\([0-9.]*\).*/\1/p' "$log/logs/record.log" 2>/dev/null | awk -v t="$ticks" '{ printf "%.1f", 1e6 * $1 / t }')
+  wake_recorder=$(sed -n 's/^windloads-record: .* wakeups=\([0-9]*\).*/\1/p' "$log/logs/record.log" 2>/dev/null | awk -v t="$ticks" '{ printf "%.2f", $1 / t }')
   wake_motion=$(sed -n 's/^summary .* wakeups=\([0-9]*\).*/\1/p' "$log.txt" | awk -v t="$ticks" '{ printf "%.2f", $1 / t }')
   wake_sections=$(grep -ho 'wakeups=[0-9]*' "$log"/logs/section_*.log 2>/dev/null | cut -d= -f2 | awk -v t="$ticks" '{ s += $1 } END { printf "%.2f", s / t }')
   cpu_sections=$(grep -ho 'cpu_s=[0-9.]*' "$log"/logs/section_*.log 2>/dev/null | cut -d= -f2 | awk -v t="$ticks" '{ s += $1 } END { printf "%.1f", 1e6 * s / t }')
-  printf '%-14s %5s %6s %8s %8s %8s %8s %9s %9s %9s %10s %10s %10s\n' "$label" "$n" "$rate" "$pct" "${late:-nan}" "${missing:-nan}" \
-    "${p50:-nan}" "${p99:-nan}" "${p999:-nan}" "${max:-nan}" "$cpu_sections" "$wake_sections" "$wake_motion"
-  echo "$label,$n,$rate,$ticks,${sent:-nan},$pct,${late:-nan},${missing:-nan},${p50:-nan},${p99:-nan},${p999:-nan},${max:-nan},$cpu_sections,$wake_sections,$wake_motion,$log.latency.csv" >>"$out/realtime.csv"
+  printf '%-13s %4s %5s %7s %6s %6s %8s %9s %9s %9s | %7s %7s %7s | %6s %6s %6s\n' "$label" "$n" "$rate" "$pct" "${late:-nan}" "${missing:-nan}" \
+    "${p50:-nan}" "${p99:-nan}" "${p999:-nan}" "${max:-nan}" "$cpu_sections" "${cpu_motion:-nan}" "${cpu_recorder:-nan}" \
+    "$wake_sections" "${wake_motion:-nan}" "${wake_recorder:-nan}"
+  echo "$label,$n,$rate,$ticks,${sent:-nan},$pct,${late:-nan},${missing:-nan},${p50:-nan},${p99:-nan},${p999:-nan},${max:-nan},$cpu_sections,${cpu_motion:-nan},${cpu_recorder:-nan},$wake_sections,${wake_motion:-nan},${wake_recorder:-nan},$log.latency.csv" >>"$out/realtime.csv"
 }
 
-echo "label,sections,rate_hz,ticks,loads_sent,missed_pct,late,missing,p50_us,p99_us,p999_us,max_us,section_cpu_us_per_tick,section_wakeups_per_tick,motion_wakeups_per_tick,latency_csv" >"$out/realtime.csv"
+rt_runs=0
+echo "label,sections,rate_hz,ticks,loads_sent,missed_pct,late,missing,p50_us,p99_us,p999_us,max_us,section_cpu_us_per_tick,motion_cpu_us_per_tick,recorder_cpu_us_per_tick,section_wakeups_per_tick,motion_wakeups_per_tick,recorder_wakeups_per_tick,latency_csv" >"$out/realtime.csv"
 read -r dp50 dp99 <<<"$(ddsperf_rtt loopback)"
 echo "bench.sh --realtime: $seconds s per point; loaded machine: compare rows of this run only"
 echo "ddsperf ping/pong round trip (loopback, same run): p50 ${dp50} us, p99 ${dp99} us"
-printf '%-14s %5s %6s %8s %8s %8s %8s %9s %9s %9s %10s %10s %10s\n' mode sect. rate missed% late missing p50_us p99_us p99.9_us max_us sect_cpu/t sect_wake/t motion_wake/t
+echo "(tick latency in us; then CPU in us per tick of the section processes, the motion node, the recorder; then their wakeups per tick)"
+printf '%-13s %4s %5s %7s %6s %6s %8s %9s %9s %9s | %7s %7s %7s | %6s %6s %6s\n' mode sect rate missed% late miss p50 p99 p99.9 max cpu_sec cpu_mot cpu_rec wk_sec wk_mot wk_rec
 for rate in 100 500 1000; do
   for n in 1 8 32; do
     rt_run "$n" "$rate" batched
@@ -57,7 +64,7 @@ for _ in 1 2; do
 done
 read -r dp50b dp99b <<<"$(ddsperf_rtt loopback)"
 echo "ddsperf ping/pong round trip again (after the runs): p50 ${dp50b} us, p99 ${dp99b} us"
-echo "ddsperf,loopback,,,,,,,$dp50,$dp99,,,,,," >>"$out/realtime.csv"
+echo "ddsperf,loopback,,,,,,,$dp50,$dp99,,,,,,,,," >>"$out/realtime.csv"
 
 /usr/bin/python3 - "$out" <<'PY' || echo "bench.sh: plot failed" >&2
 import csv, os, sys

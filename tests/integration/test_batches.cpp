@@ -98,7 +98,13 @@ TEST(Batches, BatchedAndPerSectionTypesRecordTheSameLoadsBitForBit) {
     const std::string plain = run("rec_plain", {"--per-section-types"}, "202");
     EXPECT_NE(plain.find(" batches=0"), std::string::npos) << plain;
     for (int id = 1; id <= 4; ++id) expect_same_rows(read_section(f.dir / "rec", id), read_section(f.dir / "rec_plain", id), id);
-    expect_matches_offline_model(f, steps);
+    // And equal to the in-process model bit for bit (17 digits in the files: exact round trip).
+    const auto cfg = config::load_span_file(f.span_file.string());
+    for (const auto& s : cfg.sections) {
+        const auto valid = tools::valid_loads(read_section(f.dir / "rec", s.id));
+        ASSERT_EQ(valid.size(), static_cast<std::size_t>(steps)) << "section " << s.id;
+        EXPECT_EQ(tools::replay_difference(cfg, s, valid), 0.0) << "section " << s.id;
+    }
 }
 
 TEST(Batches, OneKilohertzEightSectionsInOneProcessCountersAddUp) {

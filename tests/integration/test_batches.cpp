@@ -221,3 +221,64 @@ TEST(Batches, SolverDrivingSectionsOfOneProcessInBatchesEqualsTheInProcessRunBit
     EXPECT_GT(std::stol(log.substr(at + 14)), 0) << log;  // the motions came in batches
     fs::remove_all(dir);
 }
+
+namespace {
+// Two sections served by one process, lock-step, the source waiting for restarts.
+struct GroupedSpan {
+    Process recorder, sections, motion;
+    GroupedSpan(const SpanFixture& f, const std::vector<std::string>& section_more)
+        : recorder(f.node("windloads-record", {"--out", (f.dir / "rec").string()}), f.log("record")),
+          sections(f.node("windloads-section", section_args(section_more)), f.log("sections")),
+          motion(f.node("windloads-motion", {"--wait-recorder", "--quiet", "--wait-for-restart"}), f.log("motion")) {}
+    static std::vector<std::string> section_args(std::vector<std::string> more) {
+        more.insert(more.begin(), {"--section", "1,2"});
+        return more;
+    }
+};
+bool source_waits_for(Process& motion, const std::string& who) {
+    return eventually([&] { return motion.log().find(who + " lost (no heartbeat for 3 s); waiting") != std::string::npos; }, 60);
+}
+}  // namespace
+
+TEST(Batches, KilledRecorderResumesWithoutLosingARowOfBatchedSections) {
+    // The LoadBatch writer keeps its last 2048 batches for a late recorder, as a Load writer its
+    // last 2048 loads per section: a recorder killed and resumed loses and doubles nothing.
+    const long steps = 4000;
+    SpanFixture f("batch_recorder_restart", 206, steps, 2, 60.0);
+    GroupedSpan span(f, {});
+    const auto csv = f.dir / "rec" / "section_1.csv";
+    ASSERT_TRUE(eventually([&] { return fs::exists(csv) && line_count(csv) > 2000; }, 120)) << span.motion.log();
+    span.recorder.signal(SIGKILL);
+    ASSERT_TRUE(span.recorder.wait(30).has_value());
+    ASSERT_TRUE(source_waits_for(span.motion, "the recorder")) << span.motion.log();
+    Process recorder(f.node("windloads-record", {"--out", (f.dir / "rec").string(), "--resume"}), f.log("record_2"));
+    ASSERT_TRUE(Process::exited_with(span.motion.wait(300), 0)) << span.motion.log();
+    EXPECT_NE(span.motion.log().find(" batches=1"), std::string::npos) << span.motion.log();
+    ASSERT_TRUE(Process::exited_with(recorder.wait(60), 0)) << recorder.log();
+    EXPECT_NE(recorder.log().find("record complete"), std::string::npos) << recorder.log();
+    EXPECT_TRUE(Process::exited_with(span.sections.wait(60), 0)) << span.sections.log();
+    expect_matches_offline_model(f, steps);
+}
+
+TEST(Batches, KilledSectionProcessResumesFromItsCheckpointsInBatches) {
+    // The process of a group killed and started again from its sections' checkpoints: the source
+    // sends the group what it missed again (in a batch) and the record is the model's, exactly.
+    const long steps = 3000;
+    SpanFixture f("batch_section_restart", 207, steps, 2, 60.0);
+    const std::vector<std::string> checkpoints{"--checkpoint", (f.dir / "section_{id}.ckpt").string()};
+    GroupedSpan span(f, checkpoints);
+    const auto csv = f.dir / "rec" / "section_2.csv";
+    ASSERT_TRUE(eventually([&] { return fs::exists(csv) && line_count(csv) > 500; }, 120)) << span.motion.log();
+    span.sections.signal(SIGKILL);
+    ASSERT_TRUE(span.sections.wait(30).has_value());
+    ASSERT_TRUE(source_waits_for(span.motion, "section(s) 1, 2")) << span.motion.log();
+    auto args = checkpoints;
+    args.push_back("--resume");
+    Process again(f.node("windloads-section", GroupedSpan::section_args(args)), f.log("sections_2"));
+    ASSERT_TRUE(Process::exited_with(span.motion.wait(300), 0)) << span.motion.log();
+    ASSERT_TRUE(Process::exited_with(span.recorder.wait(60), 0)) << span.recorder.log();
+    EXPECT_NE(span.recorder.log().find("record complete"), std::string::npos) << span.recorder.log();
+    EXPECT_TRUE(Process::exited_with(again.wait(60), 0)) << again.log();
+    EXPECT_NE(again.log().find("resumed from"), std::string::npos) << again.log();
+    expect_matches_offline_model(f, steps);
+}

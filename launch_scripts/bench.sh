@@ -15,7 +15,8 @@
 #        launch_scripts/bench.sh --realtime [--seconds S] [--rt-priority N] [--cpus MOTION:SECTIONS:RECORDER]
 #   --realtime     the fixed-rate table above (about 3 minutes with the default 4 s per point)
 #   --seconds S    fixed-rate run length per point (default 4)
-#   --rt-priority N  SCHED_FIFO for the motion node and section processes (span.sh --rt-priority)
+#   --rt-priority N  SCHED_FIFO N for the motion node and section processes (span.sh --rt-priority),
+#                  N-5 for the recorder (span.sh --recorder-priority: a lagging recorder stalls the loop)
 #   --cpus M:S:R   pin the motion node to M, the section processes to S (a list, a,b), the
 #                  recorder to R (span.sh --motion-cpu, --section-cpus, --recorder-cpu)
 #   --steps N      lock-step steps per run (default 5000)
@@ -44,9 +45,9 @@ while (($#)); do
     --out) out="$2"; shift 2 ;;
     --realtime) realtime=1; shift ;;
     --seconds) seconds="$2"; shift 2 ;;
-    --rt-priority) rt_args+=(--rt-priority "$2"); shift 2 ;;
+    --rt-priority) rt_args+=(--rt-priority "$2" --recorder-priority $(($2 > 5 ? $2 - 5 : 1))); shift 2 ;;
     --cpus) IFS=: read -r c_motion c_sections c_recorder <<<"$2"; rt_args+=(--motion-cpu "$c_motion" --section-cpus "$c_sections" --recorder-cpu "$c_recorder"); shift 2 ;;
-    -h|--help) windloads_help 25; exit 0 ;;
+    -h|--help) windloads_help 26; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

@@ -8,6 +8,7 @@
 #                               [--wait-for-restart] [--secure DIR] [--sections-per-process K]
 #                               [--solver "ARGS"] [--rate HZ] [--latency-report FILE] [--per-section-types]
 #                               [--rt-priority N] [--motion-cpu C] [--section-cpus C,..] [--recorder-cpu C]
+#                               [--recorder-priority N]
 #   --span FILE        span config: a file, or a name (akashi_8, akashi_8_turbulent, or a span of
 #                      yours in $WINDLOADS_CONFIG_PATH/spans; default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
@@ -24,7 +25,9 @@
 #   --rt-priority N    SCHED_FIFO priority N for the motion node and the section processes, and
 #                      for Cyclone's threads in them (the recorder stays at normal priority)
 #   --motion-cpu C     pin the motion node to CPU C; --section-cpus C,..: the section processes,
-#                      round robin over the list; --recorder-cpu C: the recorder (off the loop's core)
+#                      round robin over the list; --recorder-cpu C: the recorder (off the loop's core);
+#                      --recorder-priority N: the recorder SCHED_FIFO N (it must keep up: the
+#                      sections' Load writers block when it lags by 4 MB of loads)
 #   --no-plot          skip the PNG of the recorded loads
 #   --secure DIR       DDS Security with the material of launch_scripts/make_certs.sh DIR
 #                      (config/dds/secure.xml, one identity per node role)
@@ -60,12 +63,13 @@ while (($#)); do
     --motion-cpu) motion_args+=(--cpu "$2"); shift 2 ;;
     --section-cpus) IFS=, read -r -a section_cpus <<<"$2"; shift 2 ;;
     --recorder-cpu) record_args+=(--cpu "$2"); shift 2 ;;
+    --recorder-priority) record_args+=(--rt-priority "$2"); shift 2 ;;
     --wait-for-restart) motion_args+=("$1"); shift ;;
     --sections-per-process) per_process="$2"; shift 2 ;;
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
-    -h|--help) windloads_help 34; exit 0 ;;
+    -h|--help) windloads_help 37; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

@@ -298,7 +298,8 @@ TEST(SpanNetwork, StoppedSectionIsNamedWithinTheLeaseAndTheRecordStaysIntact) {
     SpanFixture f("sigstop", 34, 100000000, 3, 60.0);  // a long timeout: the heartbeat must be what tells
     auto span = start_span(f, 3);
     const auto csv = f.dir / "rec" / "section_2.csv";
-    ASSERT_TRUE(test_support::eventually([&] { return fs::exists(csv) && line_count(csv) > 300; }, 120)) << span.motion->log();
+    // More than 300 rows below, for every section: the file's 9 header lines and a margin on top.
+    ASSERT_TRUE(test_support::eventually([&] { return fs::exists(csv) && line_count(csv) > 330; }, 120)) << span.motion->log();
     span.sections[1]->signal(SIGSTOP);
     const auto stopped_at = std::chrono::steady_clock::now();
     const auto st = span.motion->wait(60);

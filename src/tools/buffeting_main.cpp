@@ -20,6 +20,7 @@
 #include "structure/buffeting.hpp"
 #include "structure/flutter.hpp"
 #include "tools/record_statistics.hpp"
+#include "tools/solver_record.hpp"
 
 namespace fs = std::filesystem;
 using namespace windloads;
@@ -221,52 +222,6 @@ void write_outputs(const fs::path& dir, const structure::BuffetingResult& r, con
 
 // ---- time-domain records ------------------------------------------------------------------
 
-struct Table {
-    std::vector<std::string> columns;
-    std::vector<std::vector<double>> values;  // [column][row]
-    std::size_t index(const std::string& name, const std::string& file) const {
-        for (std::size_t c = 0; c < columns.size(); ++c) {
-            if (columns[c] == name) return c;
-        }
-        throw config::ConfigError(file + ": no column '" + name + "'");
-    }
-};
-
-Table read_solver_csv(const std::string& file) {
-    std::ifstream in(file);
-    if (!in) throw config::ConfigError(file + ": cannot open the record");
-    Table t;
-    std::string line;
-    long number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-        if (t.columns.empty()) {
-            if (cells.empty() || cells[0] != "time") throw config::ConfigError(file + ":" + std::to_string(number) + ": expected a header starting with 'time'");
-            t.columns = cells;
-            t.values.assign(cells.size(), {});
-            continue;
-        }
-        if (cells.size() != t.columns.size()) {
-            throw config::ConfigError(file + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) + " values, the header has " +
-                                      std::to_string(t.columns.size()));
-        }
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-            char* end = nullptr;
-            const double v = std::strtod(cells[c].c_str(), &end);
-            if (end == cells[c].c_str() || !std::isfinite(v)) {
-                throw config::ConfigError(file + ":" + std::to_string(number) + ": '" + cells[c] + "' is not a finite number");
-            }
-            t.values[c].push_back(v);
-        }
-    }
-    if (t.columns.empty() || t.values[0].size() < 2) throw config::ConfigError(file + ": no samples");
-    return t;
-}
-
 struct Comparison {
     std::string name;
     bool checked = false;  // one of the agreement quantities (modes, response points)
@@ -298,7 +253,7 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
     std::map<std::string, tools::Records> series;
     double dt = 0.0;
     for (const auto& file : o.records) {
-        const Table t = read_solver_csv(file);
+        const tools::SolverRecord t = tools::read_solver_record(file);
         const auto& time = t.values[0];
         const double step = time[1] - time[0];
         if (dt == 0.0) dt = step;

@@ -10,6 +10,7 @@
 #include "config/span.hpp"
 #include "config/structure.hpp"
 #include "structure/flutter.hpp"
+#include "tools/solver_record.hpp"
 
 using namespace windloads;
 
@@ -55,30 +56,9 @@ low speeds: high k) their extrapolation can give negative heave damping that no 
 int decay(const cli::Args& args) {
     const std::string file = args.value("--decay");
     const std::string column = args.value("--column", "alpha_1");
-    std::ifstream in(file);
-    if (!in) throw config::ConfigError(file + ": cannot open");
-    std::string line;
-    int index = -1, number = 0;
-    std::vector<double> t, x;
-    while (std::getline(in, line)) {
-        ++number;
-        if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> cells;
-        std::stringstream ss(line);
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-        if (index < 0) {
-            for (std::size_t i = 0; i < cells.size(); ++i) {
-                if (cells[i] == column) index = static_cast<int>(i);
-            }
-            if (index < 0 || cells.empty() || cells[0] != "time") {
-                throw config::ConfigError(file + ":" + std::to_string(number) + ": no 'time' and '" + column + "' columns");
-            }
-            continue;
-        }
-        if (static_cast<int>(cells.size()) <= index) throw config::ConfigError(file + ":" + std::to_string(number) + ": short row");
-        t.push_back(std::stod(cells[0]));
-        x.push_back(std::stod(cells[static_cast<std::size_t>(index)]));
-    }
+    const auto record = tools::read_solver_record(file);
+    const auto& t = record.column("time", file);
+    const auto& x = record.column(column, file);
     const auto e = structure::decay_damping(t, x, args.number("--skip", 20.0));
     if (e.extrema < 4) throw config::ConfigError(file + ": fewer than 4 extrema after the skip: no decay to measure");
     std::printf("damping=%.6f frequency=%.6f extrema=%d\n", e.damping, e.frequency, e.extrema);

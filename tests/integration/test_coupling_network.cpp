@@ -71,17 +71,23 @@ long long checkpoint_step(const fs::path& file) {
     std::memcpy(&step, bytes + 16, sizeof step);
     return step;
 }
-}  // namespace
 
-TEST(CouplingNetwork, ImplicitCouplingOverDdsEqualsTheInProcessRunBitForBit) {
-    CoupledRun r("implicit", 51, {{"tsurumi", 150.0}, {"akashi", 40.0}}, 600);
-    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+// Runs the solver over DDS (the span's nodes started by the caller), then in-process, and
+// expects the two records (net.csv, local.csv; logs net.log, local.log) equal byte for byte.
+void expect_dds_run_equals_in_process(const CoupledRun& r) {
     Process net(r.solver("net.csv"), r.log("net"));
     ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
     Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
     ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
     EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
-    EXPECT_NE(net.log().find("implicit coupling"), std::string::npos);
+}
+}  // namespace
+
+TEST(CouplingNetwork, ImplicitCouplingOverDdsEqualsTheInProcessRunBitForBit) {
+    CoupledRun r("implicit", 51, {{"tsurumi", 150.0}, {"akashi", 40.0}}, 600);
+    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+    ASSERT_NO_FATAL_FAILURE(expect_dds_run_equals_in_process(r));
+    EXPECT_NE(r.text("net.log").find("implicit coupling"), std::string::npos);
     for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();  // the client said finished
 }
 
@@ -116,11 +122,7 @@ TEST(CouplingNetwork, BuffetingRunWithTheGustNodeEqualsTheInProcessRunBitForBit)
     Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
     Process gust({kBin + "/windloads-gust", "--span", r.span.string(), "--dds-config", kConfig + "/dds/loopback.xml", "--quiet"},
                  r.log("gust"));
-    Process net(r.solver("net.csv"), r.log("net"));
-    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
-    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
-    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
-    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    ASSERT_NO_FATAL_FAILURE(expect_dds_run_equals_in_process(r));
     for (auto* p : {&s1, &s2, &gust}) EXPECT_TRUE(Process::exited_with(p->wait(30), 0)) << p->log();
     // and the gust is really in it: without one the response differs.
     std::ofstream(r.span) << plain;
@@ -264,11 +266,7 @@ TEST(CouplingNetwork, FlutterOnsetOverDdsWithinTwoPercentOfTheFrequencyDomain) {
 TEST(CouplingNetwork, AHeldStartOverDdsIsTheSteadyStartAndEqualsTheInProcessRun) {
     CoupledRun r("held", 120, {{"tsurumi", 120.0}, {"akashi", 40.0}}, 300);
     Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
-    Process net(r.solver("net.csv"), r.log("net"));
-    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
-    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
-    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
-    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    ASSERT_NO_FATAL_FAILURE(expect_dds_run_equals_in_process(r));
     for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();
     // The same as sections told by their span to start steady...
     const std::string rest_span = r.text("span.yaml");

@@ -25,7 +25,9 @@
 // band response come in clumps, one per envelope swell, so fewer independent chances: Vanmarcke's
 // (1975) first-passage distribution with the bandwidth delta = sqrt(1 - m1^2 / (m0 m2)),
 //   P(max < r sigma) = (1 - e^{-r^2/2}) exp(-nu T (1 - exp(-sqrt(pi/2) delta^1.2 r)) / (e^{r^2/2} - 1)),
-// gives the expected peak of such a response too (reported beside Davenport's, not checked).
+// gives the expected peak of such a response too; windloads-buffeting checks the observed peaks
+// against it (a narrow-band Gaussian process peaks where it says, not where Davenport says: test
+// RecordStatistics.NarrowBandPeaksFollowVanmarckeNotDavenport).
 #pragma once
 
 #include <string>

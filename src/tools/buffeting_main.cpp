@@ -36,7 +36,8 @@ influence lengths, mode shapes), the aeroelastic modal impedance (structure plus
 matrices of windloads-flutter --span), the full modal cross-spectral matrix (no SRSS). Prints and
 writes the PSDs and RMS of every modal coordinate, of each section's h, alpha, drag, lift and
 moment and of the response points; the background/resonant split; the expected largest peak in a
-record of --duration (Davenport's peak factor from the spectral moments).
+record of --duration from the spectral moments: Davenport's peak factor, and Vanmarcke's, which
+also counts the response's bandwidth (the two agree for a broad-band response).
 
 With --records: the same quantities from time-domain records (windloads-solver --out CSVs of the
 same span, one per seed): RMS with 95% intervals from batch means, Welch PSDs, resonance peaks,
@@ -70,10 +71,13 @@ Options:
 
 Checks with --records (for the modal coordinates and the response points' h and alpha): RMS within
 5% where the 95% interval is narrower than +-3%; resonance peaks (each mode's coordinate, Welch PSD
-against the frequency domain's) within 2%; observed peaks within 10% of the expected ones. The last
-line printed is rms_ratio_worst=<the time/frequency RMS ratio furthest from 1 among them>.
-Beside the peaks, Vanm.: the observed peak over Vanmarcke's (1975) expected one, which counts the
-clumping of a narrow-band response's crossings (Davenport's does not); shown, not checked.
+against the frequency domain's) within 2%; observed peaks within 10% of the expected ones
+(Vanmarcke's: Davenport's counts the up-crossings of a high level as independent, and those of a
+lightly damped, narrow-band response come in clumps; a narrow-band Gaussian process of the
+torsion mode's damping peaks at 0.81 of Davenport's and 1.00 of Vanmarcke's in 600 s, test
+RecordStatistics.NarrowBandPeaksFollowVanmarckeNotDavenport). Dav.: the observed peak over
+Davenport's, shown beside. The last line printed is rms_ratio_worst=<the time/frequency RMS ratio
+furthest from 1 among them>.
 
 Exit status: 0; 1 a check failed (--records); 2 bad input: a span without modes, a speed at or above
 the flutter speed (given), a grid too coarse for a resonance (the mode named), a bad option or file.
@@ -338,19 +342,20 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
     std::size_t samples = 0;
     for (const auto& r : series.begin()->second) samples += r.size();
     std::printf("\nTime domain (TD) against frequency domain (FD): %zu records, %.0f s after skipping %.0f s each (dt %.4g s);\n"
-                "95%% intervals of the RMS by batch means of %.0f s; Welch segments of %.0f s; peak: FD Davenport's expected, TD the\n"
-                "mean over %.0f-s windows of max(x - mean); f_r: each mode's resonance peak in its coordinate's PSD.\n\n",
+                "95%% intervals of the RMS by batch means of %.0f s; Welch segments of %.0f s; peak: FD Vanmarcke's expected (Dav.: the ratio\n"
+                "to Davenport's), TD the mean over %.0f-s windows of max(x - mean); f_r: each mode's resonance peak in its\n"
+                "coordinate's PSD.\n\n",
                 o.records.size(), static_cast<double>(samples) * dt, skip, dt, static_cast<double>(batch_samples) * dt,
                 static_cast<double>(segment) * dt, o.duration);
     std::printf("%-12s | %11s | %11s %8s %4s | %6s | %9s %9s %6s %6s | %8s %8s %6s | %s\n", "quantity", "RMS FD", "RMS TD", "95% +-",
-                "nb", "ratio", "peak FD", "peak TD", "ratio", "Vanm.", "f_r FD", "f_r TD", "diff", "checks");
+                "nb", "ratio", "peak FD", "peak TD", "ratio", "Dav.", "f_r FD", "f_r TD", "diff", "checks");
     bool all_ok = true;
     double worst = 1.0;
     for (auto& c : rows) {
         if (c.checked) {
             c.rms_applies = c.td.relative_half_width() < 0.03;
             c.rms_ok = !c.rms_applies || std::abs(c.ratio() - 1.0) <= 0.05;
-            c.peak_ok = c.td_peak.windows == 0 || std::abs(c.td_peak.mean_peak / c.fd_peak - 1.0) <= 0.10;
+            c.peak_ok = c.td_peak.windows == 0 || std::abs(c.td_peak.mean_peak / c.fd_clumped_peak - 1.0) <= 0.10;
             if (std::abs(c.ratio() - 1.0) > std::abs(worst - 1.0)) worst = c.ratio();
             all_ok = all_ok && c.rms_ok && c.peak_ok && c.frequency_ok;
         }
@@ -361,9 +366,9 @@ Verdict compare(const Options& o, const structure::BuffetingProblem& p, const st
             if (c.fd_peak_frequency > 0.0) verdict += c.frequency_ok ? ", f_r ok" : ", F_R FAILS";
         }
         std::printf("%-12s | %11.4e | %11.4e %7.2f%% %4zu | %6.3f | %9.3e %9.3e %6.3f %6.3f |", c.name.c_str(), c.fd_rms, c.td.rms,
-                    100.0 * c.td.relative_half_width(), c.td.batches, c.ratio(), c.fd_peak, c.td_peak.mean_peak,
-                    c.fd_peak > 0.0 ? c.td_peak.mean_peak / c.fd_peak : 0.0,
-                    c.fd_clumped_peak > 0.0 ? c.td_peak.mean_peak / c.fd_clumped_peak : 0.0);
+                    100.0 * c.td.relative_half_width(), c.td.batches, c.ratio(), c.fd_clumped_peak, c.td_peak.mean_peak,
+                    c.fd_clumped_peak > 0.0 ? c.td_peak.mean_peak / c.fd_clumped_peak : 0.0,
+                    c.fd_peak > 0.0 ? c.td_peak.mean_peak / c.fd_peak : 0.0);
         if (c.fd_peak_frequency > 0.0) {
             std::printf(" %8.5f %8.5f %+5.2f%% | %s\n", c.fd_peak_frequency, c.td_peak_frequency,
                         100.0 * (c.td_peak_frequency / c.fd_peak_frequency - 1.0), verdict.c_str());
@@ -456,20 +461,21 @@ int run(int argc, char** argv) {
 
     std::printf("%-34s | %10s %9s | %s\n", "aeroelastic mode", "f [Hz]", "zeta", "grid spacing there [Hz]");
     for (const auto& m : modes) std::printf("%-34s | %10.5f %9.5f | %.3g\n", m.mode.c_str(), m.frequency, m.damping, m.spacing);
-    std::printf("\n%-12s %-6s | %11s %11s %11s %7s | %8s %6s %11s\n", "quantity", "unit", "RMS", "background", "resonant", "res.%",
-                "nu [Hz]", "g", "peak");
+    std::printf("\n%-12s %-6s | %11s %11s %11s %7s | %8s %6s %6s %11s %6s %11s\n", "quantity", "unit", "RMS", "background", "resonant",
+                "res.%", "nu [Hz]", "delta", "g", "peak", "g_V", "peak_V");
     for (const auto& r : result.outputs) {
         // with --records the sections' rows are in the comparison table and the CSVs
         bool modal_or_point = r.name.rfind("q_", 0) == 0;
         for (const auto& point : p.points) modal_or_point = modal_or_point || r.name == "h_" + point.name || r.name == "alpha_" + point.name;
         if (!o.records.empty() && !modal_or_point) continue;
-        std::printf("%-12s %-6s | %11.4e %11.4e %11.4e %6.1f%% | %8.4f %6.3f %11.4e\n", r.name.c_str(), r.unit.c_str(), r.rms(),
-                    std::sqrt(std::max(0.0, r.background_variance)),
+        std::printf("%-12s %-6s | %11.4e %11.4e %11.4e %6.1f%% | %8.4f %6.3f %6.3f %11.4e %6.3f %11.4e\n", r.name.c_str(), r.unit.c_str(),
+                    r.rms(), std::sqrt(std::max(0.0, r.background_variance)),
                     std::copysign(std::sqrt(std::abs(r.resonant_variance)), r.resonant_variance),
-                    r.variance > 0.0 ? 100.0 * r.resonant_variance / r.variance : 0.0, r.crossing_rate, r.peak_factor, r.expected_peak());
+                    r.variance > 0.0 ? 100.0 * r.resonant_variance / r.variance : 0.0, r.crossing_rate, r.bandwidth, r.peak_factor,
+                    r.expected_peak(), r.clumped_peak_factor, r.clumped_peak_factor * r.rms());
     }
-    std::printf("(resonant = sqrt(total - background variance), negative where the dynamics lower it; peak: "
-                "Davenport's expected largest value of the fluctuation in %.0f s)\n", o.duration);
+    std::printf("(resonant = sqrt(total - background variance), negative where the dynamics lower it; g, peak: Davenport's\n"
+                "expected largest value of the fluctuation in %.0f s; g_V, peak_V: Vanmarcke's, for the bandwidth delta)\n", o.duration);
     if (!o.out.empty()) write_outputs(o.out, result, modes);
     Verdict verdict;
     if (!o.records.empty()) verdict = compare(o, p, ids, result, modes, args);

@@ -1,10 +1,12 @@
 // The time-domain statistics beside the frequency domain (tools/record_statistics.hpp), on records
-// whose answers are known: white noise, a sine, an AR(1) process.
+// whose answers are known: white noise, a sine, an AR(1) process, narrow- and broad-band AR(2).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <random>
 
+#include "structure/buffeting.hpp"
 #include "tools/record_statistics.hpp"
 
 using namespace windloads;
@@ -85,4 +87,51 @@ TEST(RecordStatistics, PeakFrequencyAndWindowPeaksOfASine) {
     const auto peaks = tools::mean_window_peaks({x}, static_cast<std::size_t>(600.0 / dt));
     EXPECT_EQ(peaks.windows, 16u);
     EXPECT_NEAR(peaks.mean_peak, 3.0, 1e-3);  // about the mean, which drops out
+}
+
+// The expected 10-minute peak of a lightly damped mode: a Gaussian process with the narrow band of
+// a single mode (the response of an oscillator to white noise, an AR(2) recursion: exactly
+// Gaussian, its spectrum known in closed form) peaks where Vanmarcke's first-passage estimate
+// says, and below Davenport's, whose independent up-crossings a narrow band does not have: they
+// come in clumps, one per swell of the envelope.  With the Akashi-like span's torsion damping
+// (0.74%) the observed peak is about 0.81 of Davenport's; with a heave mode's (6%) the two
+// estimates bracket it (measured: 0.964 of Davenport's, 1.037 of Vanmarcke's, whose delta^1.2
+// is an empirical fit; the mean of 1000 window peaks is known to about 0.5%).  This is why
+// windloads-buffeting checks the observed peaks (within 10%) against Vanmarcke's.
+TEST(RecordStatistics, NarrowBandPeaksFollowVanmarckeNotDavenport) {
+    const double dt = 0.2, f0 = 0.1465, duration = 600.0;
+    for (const double zeta : {0.0074, 0.06}) {
+        const double w0 = 2.0 * kPi * f0, r = std::exp(-zeta * w0 * dt);
+        const double a1 = 2.0 * r * std::cos(w0 * std::sqrt(1.0 - zeta * zeta) * dt), a2 = -r * r;
+        // spectral moments of x_n = a1 x_{n-1} + a2 x_{n-2} + e_n: S(f) = 1 / |1 - a1 z - a2 z^2|^2
+        double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+        const int grid = 400000;
+        const double df = 0.5 / dt / grid;
+        for (int i = 1; i <= grid; ++i) {
+            const double f = (i - 0.5) * df;
+            const std::complex<double> z = std::polar(1.0, -2.0 * kPi * f * dt);
+            const double S = 1.0 / std::norm(1.0 - a1 * z - a2 * z * z);
+            m0 += S * df;
+            m1 += f * S * df;
+            m2 += f * f * S * df;
+        }
+        const double nu = std::sqrt(m2 / m0), delta = std::sqrt(1.0 - m1 * m1 / (m0 * m2));
+        const std::size_t windows = 1000, window = static_cast<std::size_t>(duration / dt);
+        const auto e = white(windows * window + 20000, 1.0, 75);
+        std::vector<double> x(e.size(), 0.0);
+        for (std::size_t n = 2; n < e.size(); ++n) x[n] = a1 * x[n - 1] + a2 * x[n - 2] + e[n];
+        x.erase(x.begin(), x.begin() + 20000);  // the start from rest
+        double mean = 0.0, variance = 0.0;
+        for (double v : x) mean += v / static_cast<double>(x.size());
+        for (double v : x) variance += (v - mean) * (v - mean) / static_cast<double>(x.size());
+        const double observed = tools::mean_window_peaks({x}, window).mean_peak / std::sqrt(variance);
+        const double vanmarcke = structure::vanmarcke_peak_factor(nu, delta, duration);
+        const double davenport = structure::davenport_peak_factor(nu, duration);
+        EXPECT_NEAR(observed / vanmarcke, 1.0, 0.05) << "zeta " << zeta << ": observed " << observed << ", Vanmarcke " << vanmarcke;
+        if (zeta < 0.01) {
+            EXPECT_LT(observed / davenport, 0.88) << "observed " << observed << ", Davenport " << davenport;
+        } else {
+            EXPECT_NEAR(observed / davenport, 1.0, 0.10) << "observed " << observed << ", Davenport " << davenport;
+        }
+    }
 }

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # DDS Security material for a span, with openssl: a test CA, one identity per node role
 # (section, motion, gust, recorder), and the governance and permissions documents signed by the
-# CA.  Roles: sections read Motion and Gust and write Load; motion sources write Motion and read
-# Load; the gust node writes Gust; the recorder reads Load; everyone reads and writes Heartbeat.
+# CA.  Roles: sections read Motion and Gust and write Load; motion sources write Motion and Timing
+# and read Load; the gust node writes Gust; the recorder reads Load; everyone reads and writes
+# Heartbeat.
 # Use with config/dds/secure.xml: WINDLOADS_CERTS=DIR and WINDLOADS_ROLE=<role> per process
 # (launch_scripts/span.sh --secure DIR does this).
 #
@@ -72,7 +73,7 @@ grant() {  # role "published topics" "subscribed topics"
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd"><permissions>'
   grant section "windloads_load windloads_heartbeat" "windloads_motion windloads_gust windloads_heartbeat"
-  grant motion "windloads_motion windloads_heartbeat" "windloads_load windloads_heartbeat"
+  grant motion "windloads_motion windloads_timing windloads_heartbeat" "windloads_load windloads_heartbeat"
   grant gust "windloads_gust windloads_heartbeat" "windloads_motion windloads_heartbeat"
   grant recorder "windloads_heartbeat" "windloads_load windloads_heartbeat"
   echo '</permissions></dds>'

@@ -5,7 +5,7 @@ name: akashi_8
 description: 8 sections of the Akashi Kaikyo central span, lock-step forced rotation
 dds:
   domain_id: 0
-  topics: {motion: windloads_motion, gust: windloads_gust, load: windloads_load, heartbeat: windloads_heartbeat}
+  topics: {motion: windloads_motion, gust: windloads_gust, load: windloads_load, heartbeat: windloads_heartbeat, timing: windloads_timing}
 air_density: 1.225
 time_step: 0.01          # [s]; ds = 2 U dt / B = 0.0225 at U = 40 m/s
 steps: 3000              # 30 s

@@ -80,8 +80,9 @@ void init_span(py::module_& m) {
                 t["gust"] = s.config.topics.gust;
                 t["load"] = s.config.topics.load;
                 t["heartbeat"] = s.config.topics.heartbeat;
+                t["timing"] = s.config.topics.timing;
                 return t;
-            }, "The DDS topic names (motion, gust, load, heartbeat).")
+            }, "The DDS topic names (motion, gust, load, heartbeat, timing).")
         .def_property_readonly("sections", [](const Span& s) {
                 py::list out;
                 for (const auto& c : s.config.sections) out.append(Section{c});

@@ -105,6 +105,7 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
             if (t.has("gust")) span.topics.gust = t.text("gust");
             if (t.has("load")) span.topics.load = t.text("load");
             if (t.has("heartbeat")) span.topics.heartbeat = t.text("heartbeat");
+            if (t.has("timing")) span.topics.timing = t.text("timing");
             t.finish();
         }
         d.finish();

@@ -17,6 +17,7 @@ struct TopicNames {
     std::string gust = "windloads_gust";
     std::string load = "windloads_load";
     std::string heartbeat = "windloads_heartbeat";
+    std::string timing = "windloads_timing";
 };
 
 enum class Pacing { lock_step, fixed_rate };

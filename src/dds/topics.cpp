@@ -53,6 +53,12 @@ Qos heartbeat_qos() {
     return q;
 }
 
+Qos timing_qos() {
+    Qos q = reliable_volatile();
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+    return q;
+}
+
 std::string section_partition(int section_id) { return "windloads_section_" + std::to_string(section_id); }
 
 }  // namespace windloads::dds

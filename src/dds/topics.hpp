@@ -35,6 +35,9 @@ constexpr long kRecorderWindowSteps = kLoadHistoryDepth / 2;
 // silent or dead node.  Only here, not on the data topics: a data deadline would fire whenever a
 // structural solver takes long over a step, which is not a fault.
 Qos heartbeat_qos();
+// Timing: the time master's latency figures, once a second; reliable, volatile, keep-last 1 (only
+// the newest matters: every sample covers the run so far).
+Qos timing_qos();
 
 template <>
 struct TopicDescriptor<windloads_Motion> {
@@ -55,6 +58,11 @@ template <>
 struct TopicDescriptor<windloads_Heartbeat> {
     static const dds_topic_descriptor_t& get() { return windloads_Heartbeat_desc; }
     static Qos qos() { return heartbeat_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_Timing> {
+    static const dds_topic_descriptor_t& get() { return windloads_Timing_desc; }
+    static Qos qos() { return timing_qos(); }
 };
 
 // Per-section routing of Motion and Gust.  Without it every section node would receive every

@@ -1,10 +1,12 @@
 // windloads-motion: forced motion for every section of a span (see --help).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -114,13 +116,46 @@ int run(int argc, char** argv) {
 
     const std::size_t n_sections = span.sections.size();
     auto hb = nodes::heartbeat(windloads_NODE_MOTION, -1, windloads_NODE_STARTING);
-    // The heartbeat goes out once a second, also while the source waits (a gust generator that
-    // joins a running span learns the current step from it).
+    // Round trips (lock-step) or tick latencies (fixed rate): percentiles in fixed memory (a run
+    // may last 10^8 steps), published once a second on the Timing topic for a monitor.
+    tools::LatencyHistogram round_trips;
+    // The Timing writer is a convenience for a monitor: where it cannot be made (security
+    // material older than the topic) the run goes on without it.
+    std::optional<dds::Writer<windloads_Timing>> timing_writer;
+    try {
+        timing_writer.emplace(node.participant, node.timing());
+    } catch (const dds::DdsError& e) {
+        std::fprintf(stderr, "windloads-motion: no Timing writer (%s): a monitor shows no latencies\n", e.what());
+    }
+    windloads_Timing timing{};
+    timing.pacing = pacing == config::Pacing::fixed_rate ? windloads_PACING_FIXED_RATE : windloads_PACING_LOCK_STEP;
+    timing.rate_hz = pacing == config::Pacing::fixed_rate ? rate : 0.0;
+    static_assert(tools::LatencyHistogram::kCoarseBins == windloads_TIMING_BINS, "the Timing topic's bins");
+    auto publish_timing = [&](long long on_time) {
+        if (!timing_writer) return;
+        timing.steps = hb.last_step + 1;
+        timing.latencies = static_cast<long long>(round_trips.count());
+        timing.loads_on_time = on_time;
+        timing.late_loads = hb.late_loads;
+        timing.missed_ticks = hb.missed_ticks;
+        timing.p50 = round_trips.percentile(50);
+        timing.p90 = round_trips.percentile(90);
+        timing.p99 = round_trips.percentile(99);
+        timing.p999 = round_trips.percentile(99.9);
+        timing.max = round_trips.percentile(100);
+        const auto counts = round_trips.coarse_counts();
+        std::copy(counts.begin(), counts.end(), timing.latency_counts);
+        timing_writer->write(timing);
+    };
+    long long loads_on_time = 0;  // fixed rate: loads before the next tick
+    // The heartbeat (and the timing) go out once a second, also while the source waits (a gust
+    // generator that joins a running span learns the current step from it).
     double next_beat = 0.0;
     auto beat_if_due = [&] {
         const double now = nodes::now_seconds();
         if (now < next_beat) return;
         hb_writer.write(hb);
+        publish_timing(loads_on_time);
         next_beat = now + 1.0;
     };
 
@@ -192,9 +227,7 @@ int run(int argc, char** argv) {
 
     hb.state = windloads_NODE_RUNNING;
     hb_writer.write(hb);
-    // Round trips: percentiles in fixed memory (a run may last 10^8 steps); every one only when
-    // --latency-csv asks for them.
-    tools::LatencyHistogram round_trips;
+    // Every round trip only when --latency-csv asks for them.
     const bool keep_round_trips = args.has("--latency-csv");
     std::vector<std::pair<long, double>> every_round_trip;
     if (keep_round_trips) every_round_trip.reserve(static_cast<std::size_t>(steps));
@@ -335,8 +368,12 @@ int run(int argc, char** argv) {
             const auto k = static_cast<std::size_t>(l.step);
             if (l.step == current) ++ticks.on_time;  // before the next tick is due
             else ++ticks.late, ++hb.late_loads;
-            if (++ticks.answered[k] == n_sections) ticks.latency[k] = now - ticks.sent[k];
+            if (++ticks.answered[k] == n_sections) {
+                ticks.latency[k] = now - ticks.sent[k];
+                round_trips.add(ticks.latency[k]);  // live, for the Timing topic (no allocation)
+            }
         }
+        loads_on_time = ticks.on_time;
     };
     for (; n < steps && !signal.requested(); ++n) {
         if (pacing == config::Pacing::fixed_rate) {
@@ -406,9 +443,9 @@ int run(int argc, char** argv) {
             return ticks.on_time + ticks.late >= expected;
         });
         late_or_missing = expected - ticks.on_time - ticks.late;
-        for (long k = 0; k < n; ++k) {
+        for (long k = 0; k < n && keep_round_trips; ++k) {  // (in the histogram already)
             const double l = ticks.latency[static_cast<std::size_t>(k)];
-            if (!std::isnan(l)) record_round_trip(k, l);
+            if (!std::isnan(l)) every_round_trip.emplace_back(k, l);
         }
     }
     // A recorded run ends once the recorder has every step: until then the sections keep what a
@@ -425,6 +462,7 @@ int run(int argc, char** argv) {
     hb.state = windloads_NODE_FINISHED;
     hb.last_step = n - 1;
     hb_writer.write(hb);
+    publish_timing(loads_on_time);
     if (!quiet && isatty(2)) std::fprintf(stderr, "\n");
 
     if (args.has("--latency-csv")) {

@@ -61,6 +61,7 @@ const dds::Topic<T>& created(std::optional<dds::Topic<T>>& topic, const dds::Par
 const dds::Topic<windloads_Motion>& NodeContext::motion() { return created(motion_topic, participant, names.motion); }
 const dds::Topic<windloads_Gust>& NodeContext::gust() { return created(gust_topic, participant, names.gust); }
 const dds::Topic<windloads_Load>& NodeContext::load() { return created(load_topic, participant, names.load); }
+const dds::Topic<windloads_Timing>& NodeContext::timing() { return created(timing_topic, participant, names.timing); }
 
 void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();

@@ -37,12 +37,14 @@ struct NodeContext {
     const dds::Topic<windloads_Motion>& motion();
     const dds::Topic<windloads_Gust>& gust();
     const dds::Topic<windloads_Load>& load();
+    const dds::Topic<windloads_Timing>& timing();
 
     config::TopicNames names;
     dds::Participant participant;
     std::optional<dds::Topic<windloads_Motion>> motion_topic;
     std::optional<dds::Topic<windloads_Gust>> gust_topic;
     std::optional<dds::Topic<windloads_Load>> load_topic;
+    std::optional<dds::Topic<windloads_Timing>> timing_topic;
     dds::Topic<windloads_Heartbeat> heartbeat;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;

@@ -33,6 +33,21 @@ public:
         return max_;
     }
 
+    // The counts in the coarse bins of the Timing topic (idl/windloads.idl): bin 0 below 1 us,
+    // bin k = 1..70 in [10^((k-1)/10), 10^(k/10)) us (10 per decade up to 10 s), bin 71 above:
+    // sums of whole fine bins, exact.
+    static constexpr std::size_t kCoarseBins = 72;
+    std::array<std::uint64_t, kCoarseBins> coarse_counts() const {
+        std::array<std::uint64_t, kCoarseBins> c{};
+        for (std::size_t b = 0; b < kBins; ++b) {
+            // Fine bin b >= 1 starts at 10^((b-1)/100) * 0.1 us: coarse bin (b - 1 - 100) / 10 + 1.
+            std::size_t k = 0;
+            if (b >= 101) k = std::min<std::size_t>((b - 101) / 10 + 1, kCoarseBins - 1);
+            c[k] += counts_[b];
+        }
+        return c;
+    }
+
 private:
     static constexpr double kLowest = 1e-7;  // [s]
     static constexpr int kPerDecade = 100;

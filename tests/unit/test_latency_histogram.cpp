@@ -39,3 +39,19 @@ TEST(LatencyHistogram, EmptyExtremeAndNonFiniteValues) {
     EXPECT_EQ(h.percentile(100), 5000.0);
     EXPECT_LE(h.percentile(50), 1e-7);
 }
+
+TEST(LatencyHistogram, CoarseCountsAreTenPerDecadeFromOneMicrosecond) {
+    LatencyHistogram h;
+    h.add(0.5e-6);   // below 1 us: bin 0
+    h.add(1.1e-6);   // [1, 1.26) us: bin 1
+    h.add(150e-6);   // [125.9, 158.5) us = [10^2.1, 10^2.2): bin 22
+    h.add(155e-6);
+    h.add(3e-3);     // [2.51, 3.16) ms = [10^3.4, 10^3.5) us: bin 35
+    h.add(9.9);      // [7.94, 10) s: bin 70
+    h.add(12.0);     // above 10 s: bin 71
+    h.add(5000.0);   // the fine histogram's overflow: bin 71 too
+    const auto c = h.coarse_counts();
+    std::vector<std::uint64_t> expected(LatencyHistogram::kCoarseBins, 0);
+    expected[0] = 1, expected[1] = 1, expected[22] = 2, expected[35] = 1, expected[70] = 1, expected[71] = 2;
+    EXPECT_EQ(std::vector<std::uint64_t>(c.begin(), c.end()), expected);
+}

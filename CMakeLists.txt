@@ -63,6 +63,8 @@ foreach(script ${windloads_plot_scripts})
   get_filename_component(script_name ${script} NAME)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${script} ${build_data}/plots/${script_name} SYMBOLIC)
 endforeach()
+# The monitor's page (windloads-monitor serves it from data_directory()/monitor).
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/monitor/web ${build_data}/monitor SYMBOLIC)
 
 # ---------------------------------------------------------------------------------------------
 # Public libraries: shared, versioned, exported as windloads::<name> (include/windloads/ is their API).
@@ -176,6 +178,13 @@ foreach(node section motion record gust)
 endforeach()
 target_link_libraries(windloads-record PRIVATE windloads_tools)  # the record file format
 
+# The monitor: what it shows and sends (decimation, nodes, iterations, frames, JSON, HTTP routes),
+# no DDS and no HTTP library (the wire types are plain structs); windloads-monitor wires it.
+windloads_private_library(windloads_monitor src/monitor/decimator.cpp src/monitor/node_table.cpp
+                          src/monitor/iteration_stats.cpp src/monitor/frame_ring.cpp src/monitor/monitor_state.cpp
+                          src/monitor/listen_address.cpp src/monitor/http_routes.cpp)
+target_link_libraries(windloads_monitor PUBLIC windloads_span_config windloads_idl)
+
 add_executable(windloads-solver src/tools/solver_main.cpp)
 target_link_libraries(windloads-solver PRIVATE windloads_client windloads_structure windloads_cli)
 add_executable(windloads-flutter src/tools/flutter_main.cpp)
@@ -208,6 +217,7 @@ install(FILES ${PROJECT_BINARY_DIR}/include/windloads/version.hpp DESTINATION ${
 install(DIRECTORY config/ DESTINATION ${windloads_datadir}/config)
 install(FILES ${windloads_plot_scripts} DESTINATION ${windloads_datadir}/plots)
 install(FILES idl/windloads.idl DESTINATION ${windloads_datadir}/idl)
+install(DIRECTORY src/monitor/web/ DESTINATION ${windloads_datadir}/monitor)
 # The experiment scripts; setting up, testing and fuzzing are the repository's business.
 install(DIRECTORY launch_scripts/ DESTINATION ${windloads_datadir}/launch_scripts USE_SOURCE_PERMISSIONS
         PATTERN setup.sh EXCLUDE PATTERN run_tests.sh EXCLUDE PATTERN fuzz.sh EXCLUDE)

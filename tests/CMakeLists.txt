@@ -19,10 +19,14 @@ add_executable(windloads-unit-tests
   unit/test_args.cpp
   unit/test_modal_structure.cpp
   unit/test_latency_histogram.cpp
-  unit/test_search_path.cpp)
+  unit/test_search_path.cpp
+  unit/test_monitor.cpp)
+# nlohmann-json3-dev: the monitor's tests parse the JSON the page gets.
+find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_cli windloads_span_config windloads_fit windloads_wind
-                      windloads_structure GTest::gtest_main)
-target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+                      windloads_structure windloads_monitor nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+                           WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp

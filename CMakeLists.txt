@@ -31,6 +31,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Python3 COMPONENTS Interpreter)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # libcpp-httplib-dev: the monitor's HTTP server
 
 # ---------------------------------------------------------------------------------------------
 # Layout.  The build tree is laid out like an installed one (bin/, lib/, share/windloads/), so the
@@ -172,7 +174,7 @@ target_link_libraries(windloads-bench PRIVATE windloads_span_config windloads_wi
 # Process wiring: one small main() per node over a shared support file.
 windloads_private_library(windloads_nodes src/nodes/node_support.cpp src/nodes/section_service.cpp)
 target_link_libraries(windloads_nodes PUBLIC windloads_dds windloads_cli)
-foreach(node section motion record gust)
+foreach(node section motion record gust monitor)
   add_executable(windloads-${node} src/nodes/${node}_main.cpp)
   target_link_libraries(windloads-${node} PRIVATE windloads_nodes)
 endforeach()
@@ -184,6 +186,7 @@ windloads_private_library(windloads_monitor src/monitor/decimator.cpp src/monito
                           src/monitor/iteration_stats.cpp src/monitor/frame_ring.cpp src/monitor/monitor_state.cpp
                           src/monitor/listen_address.cpp src/monitor/http_routes.cpp)
 target_link_libraries(windloads_monitor PUBLIC windloads_span_config windloads_idl)
+target_link_libraries(windloads-monitor PRIVATE windloads_monitor PkgConfig::CPP_HTTPLIB)
 
 add_executable(windloads-solver src/tools/solver_main.cpp)
 target_link_libraries(windloads-solver PRIVATE windloads_client windloads_structure windloads_cli)
@@ -201,7 +204,7 @@ foreach(example windloads-client-example windloads-fortran-example)
   target_compile_options(${example} PRIVATE -ffp-contract=off)
 endforeach()
 
-set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-solver
+set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-monitor windloads-solver
     windloads-validate windloads-fit windloads-flutter windloads-bench windloads-client-example
     windloads-fortran-example)
 

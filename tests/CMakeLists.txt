@@ -47,7 +47,7 @@ set_target_properties(windloads-fortran-module-check PROPERTIES
   Fortran_MODULE_DIRECTORY ${PROJECT_BINARY_DIR}/private/fortran-module-check)  # not the example's: both build at once
 
 add_dependencies(windloads-integration-tests windloads-fortran-module-check windloads-section windloads-motion windloads-record
-                 windloads-validate windloads-bench windloads-fit windloads-gust
+                 windloads-validate windloads-bench windloads-fit windloads-gust windloads-monitor
                  windloads-solver windloads-flutter windloads-client-example windloads-fortran-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)
 

@@ -59,6 +59,15 @@ Qos timing_qos() {
     return q;
 }
 
+Qos monitor_reader_qos(Qos base, int depth, const std::string& partition) {
+    dds_qset_reliability(base.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(base.get(), DDS_DURABILITY_VOLATILE);
+    dds_qset_history(base.get(), DDS_HISTORY_KEEP_LAST, depth);
+    const char* names[] = {partition.c_str(), ""};
+    dds_qset_partition(base.get(), 2, names);
+    return base;
+}
+
 std::string section_partition(int section_id) { return "windloads_section_" + std::to_string(section_id); }
 
 }  // namespace windloads::dds

@@ -38,6 +38,12 @@ Qos heartbeat_qos();
 // Timing: the time master's latency figures, once a second; reliable, volatile, keep-last 1 (only
 // the newest matters: every sample covers the run so far).
 Qos timing_qos();
+// What a monitor reads with (windloads-monitor): best effort, keep-last `depth` per instance, in
+// the default partition and those named (default: every section's).  A best-effort reader is
+// never waited for: no acknowledgement holds a sample in a writer's history, no reliable flow
+// control throttles a writer for it, and a monitor that stalls or dies costs the span nothing but
+// the sends to it.
+Qos monitor_reader_qos(Qos base, int depth, const std::string& partition = "windloads_section_*");
 
 template <>
 struct TopicDescriptor<windloads_Motion> {

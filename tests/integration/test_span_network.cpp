@@ -156,7 +156,7 @@ TEST(SpanNetwork, BadConfigExitsWithTwoNamingFileLineAndKey) {
 
 TEST(SpanNetwork, EveryExecutableHasHelp) {
     for (const char* exe : {"windloads-section", "windloads-motion", "windloads-record", "windloads-validate",
-                            "windloads-bench", "windloads-fit", "windloads-gust", "windloads-solver", "windloads-flutter",
+                            "windloads-bench", "windloads-fit", "windloads-gust", "windloads-monitor", "windloads-solver", "windloads-flutter",
                             "windloads-client-example", "windloads-fortran-example"}) {
         Process p({kBin + "/" + exe, "--help"}, (fs::temp_directory_path() / (std::string(exe) + ".help")).string());
         EXPECT_TRUE(Process::exited_with(p.wait(30), 0)) << exe;

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # DDS Security material for a span, with openssl: a test CA, one identity per node role
-# (section, motion, gust, recorder), and the governance and permissions documents signed by the
-# CA.  Roles: sections read Motion and Gust and write Load; motion sources write Motion and Timing
-# and read Load; the gust node writes Gust; the recorder reads Load; everyone reads and writes
-# Heartbeat.
+# (section, motion, gust, recorder, monitor), and the governance and permissions documents signed
+# by the CA.  Roles: sections read Motion and Gust and write Load; motion sources write Motion and
+# Timing and read Load; the gust node writes Gust; the recorder reads Load; every one of these
+# reads and writes Heartbeat; the monitor (windloads-monitor) reads every topic and writes none.
 # Use with config/dds/secure.xml: WINDLOADS_CERTS=DIR and WINDLOADS_ROLE=<role> per process
 # (launch_scripts/span.sh --secure DIR does this).
 #
@@ -29,7 +29,7 @@ cd "$dir"
 printf '[req]\ndistinguished_name = dn\n[dn]\n[v3_ca]\nbasicConstraints = critical,CA:TRUE\nkeyUsage = critical,keyCertSign,cRLSign,digitalSignature\n' >ca.cnf
 openssl req -x509 -newkey rsa:2048 -nodes -keyout ca_key.pem -out ca_cert.pem -days 3650 \
   -subj "/C=NL/O=windloads/CN=$ca_name" -config ca.cnf -extensions v3_ca 2>/dev/null
-roles="section motion gust recorder"
+roles="section motion gust recorder monitor"
 for role in $roles; do
   openssl req -newkey rsa:2048 -nodes -keyout "${role}_key.pem" -out "$role.csr" -subj "/C=NL/O=windloads/CN=$role" 2>/dev/null
   openssl x509 -req -in "$role.csr" -CA ca_cert.pem -CAkey ca_key.pem -CAcreateserial -out "${role}_cert.pem" -days 3650 2>/dev/null
@@ -61,11 +61,11 @@ cat >governance.xml <<'XML'
   </domain_access_rules>
 </dds>
 XML
-grant() {  # role "published topics" "subscribed topics"
+grant() {  # role "published topics" "subscribed topics" (no published topics: no publish rule)
   echo "    <grant name=\"$1\"><subject_name>CN=$1,O=windloads,C=NL</subject_name>"
   echo "      <validity><not_before>2020-01-01T00:00:00</not_before><not_after>2040-01-01T00:00:00</not_after></validity>"
   echo "      <allow_rule><domains><id_range><min>0</min><max>230</max></id_range></domains>"
-  echo "        <publish><topics>$(for t in $2; do printf '<topic>%s</topic>' "$t"; done)</topics><partitions><partition>*</partition></partitions></publish>"
+  if [[ -n "$2" ]]; then echo "        <publish><topics>$(for t in $2; do printf '<topic>%s</topic>' "$t"; done)</topics><partitions><partition>*</partition></partitions></publish>"; fi
   echo "        <subscribe><topics>$(for t in $3; do printf '<topic>%s</topic>' "$t"; done)</topics><partitions><partition>*</partition></partitions></subscribe>"
   echo "      </allow_rule><default>DENY</default></grant>"
 }
@@ -76,6 +76,7 @@ grant() {  # role "published topics" "subscribed topics"
   grant motion "windloads_motion windloads_timing windloads_heartbeat" "windloads_load windloads_heartbeat"
   grant gust "windloads_gust windloads_heartbeat" "windloads_motion windloads_heartbeat"
   grant recorder "windloads_heartbeat" "windloads_load windloads_heartbeat"
+  grant monitor "" "windloads_motion windloads_gust windloads_load windloads_heartbeat windloads_timing"
   echo '</permissions></dds>'
 } >permissions.xml
 openssl smime -sign -in governance.xml -text -out governance.p7s -signer ca_cert.pem -inkey ca_key.pem

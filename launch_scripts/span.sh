@@ -6,7 +6,7 @@
 # Usage: launch_scripts/span.sh [--span FILE] [--out DIR] [--domain N] [--dds-config FILE]
 #                               [--steps N] [--pacing lock_step|fixed_rate] [--no-plot]
 #                               [--wait-for-restart] [--secure DIR] [--sections-per-process K]
-#                               [--solver "ARGS"]
+#                               [--solver "ARGS"] [--monitor [PORT]]
 #   --span FILE        span config: a file, or a name (akashi_8, akashi_8_turbulent, or a span of
 #                      yours in $WINDLOADS_CONFIG_PATH/spans; default config/spans/akashi_8.yaml)
 #   --out DIR          where the recorder writes section_<id>.csv (default out/span)
@@ -23,6 +23,10 @@
 #   --solver "ARGS"    the time master is windloads-solver --span FILE ARGS (a structural solver
 #                      coupled to the sections) instead of the forced-motion node; no recorder
 #                      (the solver's --out has the loads)
+#   --monitor [PORT]   also start windloads-monitor (a live view in the browser) on
+#                      127.0.0.1:PORT (default 8080; 0: any free port) and print its URL;
+#                      it stops with the span (to watch a running span, start windloads-monitor
+#                      --span FILE by hand: it joins and leaves without disturbing it)
 # Exit status: that of the motion node if it failed, else the recorder's (0 = every step recorded).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -37,6 +41,7 @@ plot=1
 solver=""
 secure=""
 per_process=1
+monitor_port=""
 while (($#)); do
   case "$1" in
     --span) span="$2"; shift 2 ;;
@@ -49,7 +54,11 @@ while (($#)); do
     --no-plot) plot=0; shift ;;
     --solver) solver="$2"; plot=0; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
-    -h|--help) windloads_help 26; exit 0 ;;
+    --monitor)
+      monitor_port=8080
+      if [[ "${2:-}" =~ ^[0-9]+$ ]]; then monitor_port="$2"; shift; fi
+      shift ;;
+    -h|--help) windloads_help 30; exit 0 ;;
     *) echo "span.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -86,6 +95,26 @@ trap 'echo "span.sh: interrupted, stopping every node" >&2; cleanup; exit 130' I
 sections=$("$bin/windloads-motion" --span "$span" --list-sections)
 gust_source=$("$bin/windloads-motion" --span "$span" --gust-source)
 echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
+if [[ -n "$monitor_port" ]]; then
+  # First, so that it sees the span from its first step; read-only, its own role under security.
+  WINDLOADS_ROLE=monitor "$bin/windloads-monitor" --span "$span" --listen "127.0.0.1:$monitor_port" ${WINDLOADS_MONITOR_ARGS:-} "${domain[@]}" \
+    >"$out/logs/monitor.log" 2>&1 &
+  monitor_pid=$!
+  pids+=("$monitor_pid")
+  url=""
+  for _ in $(seq 100); do  # up to 10 s for the line with its URL
+    url=$(sed -n 's/^windloads-monitor: \(http[^ ]*\).*/\1/p' "$out/logs/monitor.log" 2>/dev/null || true)
+    [[ -n "$url" ]] && break
+    kill -0 "$monitor_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  if [[ -z "$url" ]]; then
+    echo "span.sh: the monitor did not start:" >&2
+    cat "$out/logs/monitor.log" >&2
+    exit 2
+  fi
+  echo "span.sh: monitor at $url"
+fi
 record_pid=""
 if [[ -z "$solver" ]]; then
   WINDLOADS_ROLE=recorder "$bin/windloads-record" --span "$span" --out "$out" "${domain[@]}" >"$out/logs/record.log" 2>&1 &
@@ -129,6 +158,7 @@ fi
 cleanup
 [[ -n "$record_pid" ]] && cat "$out/logs/record.log"
 for id in $sections; do grep -h "windloads-section $id:" "$out"/logs/section_*.log 2>/dev/null || true; done
+[[ -n "$monitor_port" ]] && { grep -h "^windloads-monitor: steps=" "$out/logs/monitor.log" || true; }
 if ((motion_status != 0)); then
   echo "span.sh: the time master failed (exit $motion_status); see $out/logs" >&2
   exit "$motion_status"

@@ -39,6 +39,9 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     const std::string ours = (dir / "ours").string(), theirs = (dir / "theirs").string();
     Process section(as(ours, "section", secure, {kBin + "/windloads-section", "--span", span.string(), "--section", "1"}),
                     (dir / "section.log").string());
+    // The monitor under its own role (read permissions only) watches the whole session.
+    Process monitor(as(ours, "monitor", secure, {kBin + "/windloads-monitor", "--span", span.string(), "--listen", "127.0.0.1:0"}),
+                    (dir / "monitor.log").string());
     auto motion = [&](const std::string& certs, const std::string& role, const std::string& config, const std::string& name) {
         Process m(as(certs, role, config, {kBin + "/windloads-motion", "--span", span.string(), "--quiet"}), (dir / (name + ".log")).string());
         const auto st = m.wait(120);
@@ -51,6 +54,10 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     auto [no_write, no_write_log] = motion(ours, "recorder", secure, "no_write");
     EXPECT_TRUE(Process::exited_with(no_write, 1)) << no_write_log;
     EXPECT_NE(no_write_log.find("Not Allowed By Security"), std::string::npos) << no_write_log;
+    // The monitor's identity may not write either.
+    auto [monitor_write, monitor_write_log] = motion(ours, "monitor", secure, "monitor_write");
+    EXPECT_TRUE(Process::exited_with(monitor_write, 1)) << monitor_write_log;
+    EXPECT_NE(monitor_write_log.find("Not Allowed By Security"), std::string::npos) << monitor_write_log;
     // No security at all: nothing to discover.
     auto [insecure, insecure_log] = motion(ours, "motion", plain, "insecure");
     EXPECT_TRUE(Process::exited_with(insecure, 3)) << insecure_log;
@@ -59,5 +66,9 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     ASSERT_TRUE(Process::exited_with(ok, 0)) << ok_log;
     ASSERT_TRUE(Process::exited_with(section.wait(60), 0)) << section.log();
     EXPECT_NE(section.log().find("windloads-section 1: 200 samples"), std::string::npos) << section.log();
+    // The monitor read every load of the rightful run (and no other: the intruders made none).
+    monitor.signal(SIGTERM);
+    ASSERT_TRUE(Process::exited_with(monitor.wait(30), 0)) << monitor.log();
+    EXPECT_NE(monitor.log().find("windloads-monitor: steps=200 loads=200 "), std::string::npos) << monitor.log();
     fs::remove_all(dir);
 }

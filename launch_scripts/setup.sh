@@ -8,7 +8,7 @@ build="${1:-$here/build}"
 packages=(build-essential gfortran cmake pkg-config cyclonedds-dev cyclonedds-tools libeigen3-dev libyaml-cpp-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib python3-scipy
           pybind11-dev python3-dev python3-pytest
-          libcpp-httplib-dev nlohmann-json3-dev)
+          libcpp-httplib-dev nlohmann-json3-dev chromium chromium-driver python3-selenium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -78,3 +78,16 @@ foreach(test ${windloads_python_tests})
     set_property(TEST python.${test} APPEND PROPERTY LABELS integration)
   endif()
 endforeach()
+
+# ---------------------------------------------------------------------------------------------
+# The monitor from outside (pytest): its HTTP side against a running span, and its page in a real
+# browser (Debian's chromium, chromium-driver, python3-selenium).  Each test leaves what a person
+# looks at (screenshots, the browser's console, every process's log) in tests/monitor/<test>/ of
+# the build tree.  DDS domains 90-99.
+foreach(test test_monitor_http test_monitor_browser)
+  add_test(NAME monitor.${test}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/monitor/${test}.py)
+  set_tests_properties(monitor.${test} PROPERTIES
+    ENVIRONMENT "WINDLOADS_BIN_DIR=$<TARGET_FILE_DIR:windloads-section>;WINDLOADS_SOURCE_DIR=${PROJECT_SOURCE_DIR};WINDLOADS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/monitor"
+    LABELS "integration;monitor" TIMEOUT 600)
+endforeach()

@@ -6,11 +6,16 @@
 # DIR/bench.csv and DIR/bench.png.
 #
 # Usage: launch_scripts/bench.sh [--steps N] [--counts LIST] [--sections-per-process K] [--domain N] [--out DIR]
-#   --steps N      lock-step steps per run (default 5000)
+#        launch_scripts/bench.sh --monitor [--runs R] [--steps N] [--domain N] [--out DIR]
+#   --steps N      lock-step steps per run (default 5000; 20000 with --monitor)
 #   --counts LIST  section counts (default 1,2,4,8,16,32)
 #   --sections-per-process K   sections per windloads-section process in the scaling runs (default 1)
 #   --domain N     DDS domain id (default 70; ddsperf uses N+1)
 #   --out DIR      (default out/bench)
+#   --monitor      instead: the cost of windloads-monitor.  The default span (akashi_8, lock-step,
+#                  span.sh) run without and with the monitor beside it (a stream client attached,
+#                  as a page would be), alternated, R runs each (--runs, default 5): the median
+#                  steps/s of each side and their ratio, and the monitor's CPU per step; DIR/monitor.csv
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
@@ -20,19 +25,75 @@ counts="1,2,4,8,16,32"
 per_process=1
 domain=70
 out=""
+monitor=0
+runs=5
+steps_given=0
 while (($#)); do
   case "$1" in
-    --steps) steps="$2"; shift 2 ;;
+    --monitor) monitor=1; shift ;;
+    --runs) runs="$2"; shift 2 ;;
+    --steps) steps="$2"; steps_given=1; shift 2 ;;
     --counts) counts="$2"; shift 2 ;;
     --sections-per-process) per_process="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) windloads_help 13; exit 0 ;;
+    -h|--help) windloads_help 18; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
 windloads_prepare
 out="${out:-$out_root/bench}"
+
+# --monitor: the span's lock-step rate with and without the monitor, alternated.
+if ((monitor)); then
+  ((steps_given)) || steps=20000
+  mkdir -p "$out"
+  command -v curl >/dev/null || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq curl >/dev/null
+  client_pid=""
+  trap '[[ -n "$client_pid" ]] && kill "$client_pid" 2>/dev/null; exit 130' INT TERM
+  echo "run,side,steps_per_s,rtt_p50_us,monitor_cpu_us_per_step" >"$out/monitor.csv"
+  printf '%4s %8s %10s %10s %18s\n' run side steps/s p50_us monitor_cpu_us
+  for r in $(seq "$runs"); do
+    for side in without with; do
+      log="$out/monitor_${side}_$r"
+      args=(--span "$here/config/spans/akashi_8.yaml" --out "$log" --no-plot --steps "$steps" --domain "$domain")
+      [[ $side == with ]] && args+=(--monitor 0)
+      WINDLOADS_SKIP_SETUP=1 WINDLOADS_BIN="$bin" "$here/launch_scripts/span.sh" "${args[@]}" >"$log.txt" 2>&1 &
+      span_pid=$!
+      if [[ $side == with ]]; then
+        url=""
+        for _ in $(seq 100); do
+          url=$(sed -n 's/^span.sh: monitor at //p' "$log.txt" 2>/dev/null || true)
+          [[ -n "$url" ]] && break
+          sleep 0.1
+        done
+        [[ -n "$url" ]] && { curl -sN "${url}stream" >/dev/null 2>&1 & client_pid=$!; }
+      fi
+      wait "$span_pid" || true
+      if [[ -n "$client_pid" ]]; then kill "$client_pid" 2>/dev/null || true; wait "$client_pid" 2>/dev/null || true; client_pid=""; fi
+      sps=$(sed -n 's/^summary.* steps_per_s=\([^ ]*\).*/\1/p' "$log.txt")
+      p50=$(sed -n 's/^summary.* rtt_p50_us=\([^ ]*\).*/\1/p' "$log.txt")
+      mcpu=$(sed -n 's/^windloads-monitor: steps=.* cpu_us_per_step=\([^ ]*\).*/\1/p' "$log.txt")
+      printf '%4s %8s %10s %10s %18s\n' "$r" "$side" "${sps:-nan}" "${p50:-nan}" "${mcpu:--}"
+      echo "$r,$side,${sps:-nan},${p50:-nan},${mcpu:-}" >>"$out/monitor.csv"
+    done
+  done
+  /usr/bin/python3 - "$out/monitor.csv" <<'PY'
+import csv, statistics, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+def col(side, key):
+    return [float(r[key]) for r in rows if r["side"] == side and r[key] not in ("", "nan")]
+without, with_ = col("without", "steps_per_s"), col("with", "steps_per_s")
+cpu = col("with", "monitor_cpu_us_per_step")
+if not without or not with_:
+    sys.exit("bench.sh: no summary lines (see the logs beside monitor.csv)")
+a, b = statistics.median(without), statistics.median(with_)
+print(f"median steps/s without the monitor {a:.0f}, with {b:.0f}: ratio {b / a:.3f} ({100 * (b / a - 1):+.1f}%)")
+if cpu:
+    print(f"monitor CPU per step: median {statistics.median(cpu):.1f} us (runs: {', '.join(f'{c:.1f}' for c in cpu)})")
+PY
+  exit 0
+fi
 if ! command -v iox-roudi >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq iceoryx >/dev/null || echo "bench.sh: iceoryx not installable: no shared-memory figures" >&2
 fi

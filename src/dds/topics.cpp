@@ -48,8 +48,9 @@ Qos recorder_load_reader_qos() {
 Qos heartbeat_qos() {
     Qos q = reliable_volatile();
     dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-    dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC, DDS_SECS(3));
-    dds_qset_deadline(q.get(), DDS_SECS(3));
+    const auto lease = static_cast<dds_duration_t>(kHeartbeatLeaseSeconds * 1e9);
+    dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC, lease);
+    dds_qset_deadline(q.get(), lease);
     return q;
 }
 

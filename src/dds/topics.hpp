@@ -33,7 +33,9 @@ constexpr int kLoadHistoryDepth = 2048;
 constexpr long kRecorderWindowSteps = kLoadHistoryDepth / 2;
 // Heartbeat: keep-last 1 per node; liveliness (automatic, 3 s lease) and a 3 s deadline tell a
 // silent or dead node.  Only here, not on the data topics: a data deadline would fire whenever a
-// structural solver takes long over a step, which is not a fault.
+// structural solver takes long over a step, which is not a fault.  A node that reads the beats
+// (the motion source, a monitor) judges a peer lost after the same lease: three beats missed.
+constexpr double kHeartbeatLeaseSeconds = 3.0;
 Qos heartbeat_qos();
 // Timing: the time master's latency figures, once a second; reliable, volatile, keep-last 1 (only
 // the newest matters: every sample covers the run so far).

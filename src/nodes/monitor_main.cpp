@@ -83,7 +83,6 @@ that does not parse, or an address it cannot listen on (in use, not this machine
 )";
 
 constexpr double kFrameRate = 30.0;       // frames per second: what a screen shows
-constexpr double kHeartbeatLease = 3.0;   // [s] as the motion source judges its peers
 
 // Why binding failed: the errno of a plain bind of the same address.
 std::string bind_error(const monitor::ListenAddress& a) {
@@ -132,7 +131,7 @@ int run(int argc, char** argv) {
     const int domain = nodes::domain_of(args, span);
     const auto files = monitor::load_web_files((config::data_directory() / "monitor").string());
 
-    monitor::MonitorState state(monitor::layout_of(span, domain), kHeartbeatLease, kFrameRate);
+    monitor::MonitorState state(monitor::layout_of(span, domain), dds::kHeartbeatLeaseSeconds, kFrameRate);
     state.set_motion_model([&span](int id, double t, double out[4]) {
         const auto* s = span.section(id);
         if (!s) return false;

@@ -179,7 +179,6 @@ int run(int argc, char** argv) {
     };
     std::map<int, Restarted> restarted;
     long long recorded_through = -1;
-    constexpr double kHeartbeatLease = 3.0;
     auto read_beats = [&] {
         beats.clear();
         hb_reader.take(beats);
@@ -188,7 +187,7 @@ int run(int argc, char** argv) {
             if (b.node_kind == windloads_NODE_SECTION) {
                 // Back after a silence longer than the lease: restarted (or continued after a stop).
                 const auto it = last_beat.find(b.section_id);
-                if ((it != last_beat.end() && now - it->second > kHeartbeatLease) || restarted.count(b.section_id)) {
+                if ((it != last_beat.end() && now - it->second > dds::kHeartbeatLeaseSeconds) || restarted.count(b.section_id)) {
                     restarted[b.section_id] = {b.last_step, true};
                 }
                 last_beat[b.section_id] = now;
@@ -330,7 +329,7 @@ int run(int argc, char** argv) {
         return nodes::kExitPeerTimeout;
     };
     auto recorder_lost = [&] {
-        return nodes::now_seconds() - recorder_beat > kHeartbeatLease ? std::string("the recorder") : std::string();
+        return nodes::now_seconds() - recorder_beat > dds::kHeartbeatLeaseSeconds ? std::string("the recorder") : std::string();
     };
     auto recorder_has = [&](long long step) {
         return [&, step] {
@@ -412,11 +411,11 @@ int run(int argc, char** argv) {
                 const double now = nodes::now_seconds();
                 std::string lost;
                 for (const auto& sec : span.sections) {
-                    if (!answered.count(sec.id) && now - last_beat[sec.id] > kHeartbeatLease) {
+                    if (!answered.count(sec.id) && now - last_beat[sec.id] > dds::kHeartbeatLeaseSeconds) {
                         lost += (lost.empty() ? "section(s) " : ", ") + std::to_string(sec.id);
                     }
                 }
-                if (span.gust_from_dds && now - gust_beat > kHeartbeatLease) lost += (lost.empty() ? "" : " and ") + std::string("the gust generator");
+                if (span.gust_from_dds && now - gust_beat > dds::kHeartbeatLeaseSeconds) lost += (lost.empty() ? "" : " and ") + std::string("the gust generator");
                 return lost;
             });
             if (signal.requested()) break;

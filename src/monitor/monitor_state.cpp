@@ -301,62 +301,16 @@ void MonitorState::write_iterations(JsonWriter& j) const {
     j.end_object();
 }
 
-std::string MonitorState::frame(double now) {
-    JsonWriter j;
-    j.begin_object();
-    j.key("frame").integer(++frames_);
+// Flushes every section's `decimator` into the array `key`: a point for each section that had samples.
+void MonitorState::write_points(JsonWriter& j, const char* key, Decimator Section::*decimator) {
+    j.key(key).begin_array();
     for (auto& s : sections_) {
-        if (auto p = s.loads.flush()) s.last_load = std::move(p);
-        else s.last_load.reset();
-        if (auto p = s.motion.flush()) s.last_motion = std::move(p);
-        else s.last_motion.reset();
-        if (auto p = s.gust.flush()) s.last_gust = std::move(p);
-        else s.last_gust.reset();
-    }
-    j.key("loads").begin_array();
-    for (const auto& s : sections_) {
-        if (s.last_load) write_point(j, s.layout.id, *s.last_load);
+        if (auto p = (s.*decimator).flush()) write_point(j, s.layout.id, *p);
     }
     j.end_array();
-    j.key("motion").begin_array();
-    for (const auto& s : sections_) {
-        if (s.last_motion) write_point(j, s.layout.id, *s.last_motion);
-    }
-    j.end_array();
-    j.key("gust").begin_array();
-    for (const auto& s : sections_) {
-        if (s.last_gust) write_point(j, s.layout.id, *s.last_gust);
-    }
-    j.end_array();
-    const bool with_nodes = frames_ == 1 || frames_ % nodes_every_ == 0;
-    if (with_nodes) {
-        j.key("motion_source").string(motion_source_name(motion_source_));
-        j.key("steps_per_s").number(steps_per_second(now));
-        j.key("last_step").integer(last_step_);
-        j.key("counts").begin_array();  // per section: committed loads, invalid, trials, status bits seen
-        for (const auto& s : sections_) {
-            j.begin_array().integer(s.layout.id).integer(s.loads_seen).integer(s.invalid).integer(s.trials)
-                .integer(s.status_seen).end_array();
-        }
-        j.end_array();
-        j.key("nodes");
-        write_nodes(j, now);
-        j.key("timing");
-        write_timing(j, now);
-        j.key("iterations");
-        write_iterations(j);
-    }
-    j.end_object();
-    return j.take();
 }
 
-std::string MonitorState::state_json(double now) {
-    JsonWriter j;
-    j.begin_object();
-    j.key("span").string(layout_.name);
-    j.key("frames").integer(frames_);
-    j.key("loads_seen").integer(loads_seen_);
-    j.key("steps_seen").integer(steps_seen());
+void MonitorState::write_status(JsonWriter& j, double now) {
     j.key("last_step").integer(last_step_);
     j.key("motion_source").string(motion_source_name(motion_source_));
     j.key("sections").begin_array();
@@ -379,6 +333,31 @@ std::string MonitorState::state_json(double now) {
     write_timing(j, now);
     j.key("iterations");
     write_iterations(j);
+}
+
+std::string MonitorState::frame(double now) {
+    JsonWriter j;
+    j.begin_object();
+    j.key("frame").integer(++frames_);
+    write_points(j, "loads", &Section::loads);
+    write_points(j, "motion", &Section::motion);
+    write_points(j, "gust", &Section::gust);
+    if (frames_ == 1 || frames_ % nodes_every_ == 0) {
+        j.key("steps_per_s").number(steps_per_second(now));
+        write_status(j, now);
+    }
+    j.end_object();
+    return j.take();
+}
+
+std::string MonitorState::state_json(double now) {
+    JsonWriter j;
+    j.begin_object();
+    j.key("span").string(layout_.name);
+    j.key("frames").integer(frames_);
+    j.key("loads_seen").integer(loads_seen_);
+    j.key("steps_seen").integer(steps_seen());
+    write_status(j, now);
     j.end_object();
     return j.take();
 }

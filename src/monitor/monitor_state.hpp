@@ -83,10 +83,10 @@ public:
     // {"span":..., "sections":[...], "load_columns":[...], ...}: sent once to every page.
     std::string layout_json() const;
     // The next frame: the points since the previous frame, and (every nodes_every-th frame, and
-    // the first) the nodes, timing and iterations.
+    // the first) the steps per second and the status (see state_json).
     std::string frame(double now);
-    // Everything current in one object (for /api/state): counts, the newest values, the nodes,
-    // timing and iterations.
+    // The status in one object (for /api/state): the newest step, where the motion comes from,
+    // the counts per section, the nodes, timing and iterations.
     std::string state_json(double now);
 
     const NodeTable& nodes() const { return nodes_; }
@@ -103,9 +103,10 @@ private:
         long long last_step = -1;
         std::uint32_t status_seen = 0;  // every Load.status bit seen
         std::optional<windloads_Motion> trial;  // the newest trial's motion, committed with the step
-        std::optional<DecimatedPoint> last_load, last_motion, last_gust;  // the newest points
     };
     Section* section(int id);
+    void write_points(JsonWriter& j, const char* key, Decimator Section::*decimator);
+    void write_status(JsonWriter& j, double now);
     void write_nodes(JsonWriter& j, double now);
     void write_timing(JsonWriter& j, double now) const;
     void write_iterations(JsonWriter& j) const;

@@ -7,6 +7,7 @@ with the section stopped) and the console are written to the test's output folde
 """
 
 import json
+import re
 import signal
 import tempfile
 import time
@@ -87,6 +88,10 @@ def test_page_plots_every_section_and_marks_a_stopped_section_lost_then_alive(pr
             # The span from the side and the real-time panel were drawn from the data.
             assert driver.find_element(By.ID, "span-scales").text.startswith("y to scale")
             assert int(driver.find_element(By.ID, "latency-histogram").get_attribute("data-bins")) > 0
+            # Each section's counts: its committed loads, nothing invalid.
+            for i in SECTIONS:
+                counts = driver.find_element(By.CSS_SELECTOR, f'.section-row[data-section="{i}"] .counts').text
+                assert re.fullmatch(r"[1-9]\d* loads", counts), (i, counts)
 
             # A stopped section: lost within the lease plus 2 s; the others stay alive.
             stopped = time.time()

@@ -160,8 +160,13 @@ TEST(MonitorState, TrialsAndInvalidLoadsAreNotPlottedButCounted) {
     const json f = json::parse(state.frame(0.0));  // the first frame has the counts
     ASSERT_EQ(f.at("loads").size(), 1u);
     EXPECT_EQ(f.at("loads")[0][lift], 20.0);
-    const json counts = f.at("counts")[0];  // [id, committed loads, invalid, trials, status bits]
-    EXPECT_EQ(counts, json::parse("[1, 2, 1, 1, 2]"));
+    const json& counts = f.at("sections")[0];
+    EXPECT_EQ(counts.at("id"), 1);
+    EXPECT_EQ(counts.at("loads"), 2) << "committed loads";
+    EXPECT_EQ(counts.at("invalid"), 1);
+    EXPECT_EQ(counts.at("trials"), 1);
+    EXPECT_EQ(counts.at("status_seen"), windloads_LOAD_NON_FINITE_INPUT);
+    EXPECT_EQ(json::parse(state.state_json(0.0)).at("sections")[0], counts) << "/api/state: the same counts";
 }
 
 TEST(MonitorState, ACommittedStepPlotsItsLastTrialsMotion) {

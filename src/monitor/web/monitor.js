@@ -205,9 +205,10 @@
       const label = document.createElement("div");
       label.className = "label";
       label.innerHTML = "section " + s.id + "<small>y = " + fmt(s.y, 5) + " m</small><small>" + s.deck +
-        ", B = " + fmt(s.width) + " m</small><small>U = " + fmt(s.wind_speed) + " m/s</small>";
+        ", B = " + fmt(s.width) + " m</small><small>U = " + fmt(s.wind_speed) + " m/s</small><small class=\"counts\"></small>";
       row.appendChild(label);
-      const entry = { layout: s, loads: new Ring(POINTS), motion: new Ring(POINTS), gust: new Ring(POINTS), plots: [] };
+      const entry = { layout: s, loads: new Ring(POINTS), motion: new Ring(POINTS), gust: new Ring(POINTS), plots: [],
+                      counts: label.querySelector(".counts") };
       const add = (name, title, ring, timeCol, series) => {
         const canvas = document.createElement("canvas");
         canvas.dataset.section = String(s.id);
@@ -254,7 +255,7 @@
       latest.iterations = f.iterations;
       latest.stepsPerS = f.steps_per_s;
       latest.lastStep = f.last_step;
-      latest.counts = f.counts;
+      latest.sections = f.sections;
       latest.motionSource = f.motion_source;
       renderNodes();  // the DOM at once: cheap, and what a lost node needs
       tablesDirty = true;
@@ -292,6 +293,19 @@
       });
     }
     for (const tr of Array.from(body.children)) if (!keep.has(tr.dataset.node)) tr.remove();
+  }
+
+  // Per section: its committed loads, and what was not plotted (invalid loads, trials) or flagged.
+  function renderCounts() {
+    for (const c of latest.sections || []) {
+      const s = sections.get(c.id);
+      if (!s) continue;
+      let text = c.loads + " loads";
+      if (c.invalid) text += ", " + c.invalid + " invalid";
+      if (c.trials) text += ", " + c.trials + " trials";
+      if (c.status_seen) text += ", status 0x" + c.status_seen.toString(16);
+      if (s.counts.textContent !== text) s.counts.textContent = text;
+    }
   }
 
   function figures(dl, pairs) {
@@ -496,6 +510,7 @@
     renderSpan();
     if (tablesDirty || force) {
       tablesDirty = false;
+      renderCounts();
       renderTiming();
       renderIterations();
       const ref = layout && layout.sections.length ? layout.sections[0].id : "–";

@@ -97,7 +97,7 @@ gust_source=$("$bin/windloads-motion" --span "$span" --gust-source)
 echo "span.sh: $(wc -w <<<"$sections") sections of $span (gust: $gust_source), output in $out"
 if [[ -n "$monitor_port" ]]; then
   # First, so that it sees the span from its first step; read-only, its own role under security.
-  WINDLOADS_ROLE=monitor "$bin/windloads-monitor" --span "$span" --listen "127.0.0.1:$monitor_port" ${WINDLOADS_MONITOR_ARGS:-} "${domain[@]}" \
+  WINDLOADS_ROLE=monitor "$bin/windloads-monitor" --span "$span" --listen "127.0.0.1:$monitor_port" "${domain[@]}" \
     >"$out/logs/monitor.log" 2>&1 &
   monitor_pid=$!
   pids+=("$monitor_pid")

@@ -1,6 +1,6 @@
 """What the monitor's tests share: where the build is, real processes started and killed by pid,
 a span of real nodes on loopback, the monitor beside it, and waiting on conditions (never fixed
-sleeps).
+sleeps) from tests/real_processes.py.
 
 ctest sets the environment (tests/CMakeLists.txt): WINDLOADS_BIN_DIR (the executables),
 WINDLOADS_SOURCE_DIR, WINDLOADS_TEST_OUTPUT (where a test leaves what a person looks at: the
@@ -10,65 +10,21 @@ browser test's screenshots and console log, every process's log).  DDS domains 9
 import json
 import os
 import re
-import signal
 import socket
-import subprocess
-import time
+import sys
 import urllib.request
 from pathlib import Path
 
 import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # tests/: real_processes.py
+from real_processes import eventually, started_processes  # noqa: E402 (eventually: also for the tests)
 
 SOURCE = Path(os.environ.get("WINDLOADS_SOURCE_DIR", Path(__file__).resolve().parents[2]))
 BIN = Path(os.environ.get("WINDLOADS_BIN_DIR", SOURCE / "build" / "bin"))
 CONFIG = SOURCE / "config"
 LOOPBACK = str(CONFIG / "dds" / "loopback.xml")
 OUTPUT = Path(os.environ.get("WINDLOADS_TEST_OUTPUT", SOURCE / "build" / "tests" / "monitor"))
-
-
-def eventually(condition, timeout, interval=0.02):
-    """True as soon as condition() holds, polling; condition()'s value at the end."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if condition():
-            return True
-        time.sleep(interval)
-    return condition()
-
-
-class Process:
-    """A real process, output to a log file; killed by pid (SIGKILL, after SIGCONT in case it was
-    stopped) when the test ends unless it exited by itself."""
-
-    def __init__(self, argv, log):
-        self.argv = [str(a) for a in argv]
-        self.log_path = Path(log)
-        self._log = open(self.log_path, "w")
-        self.popen = subprocess.Popen(self.argv, stdout=self._log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL)
-
-    @property
-    def pid(self):
-        return self.popen.pid
-
-    def signal(self, sig):
-        if self.popen.poll() is None:
-            os.kill(self.popen.pid, sig)
-
-    def wait(self, timeout):
-        """The exit code once it has exited within timeout, else None."""
-        eventually(lambda: self.popen.poll() is not None, timeout)
-        return self.popen.poll()
-
-    def log(self):
-        self._log.flush()
-        return self.log_path.read_text()
-
-    def kill(self):
-        if self.popen.poll() is None:
-            os.kill(self.popen.pid, signal.SIGCONT)
-            os.kill(self.popen.pid, signal.SIGKILL)
-            self.popen.wait()
-        self._log.close()
 
 
 def write_span(path, domain, pacing="lock_step", rate_hz=250, timeout_s=60, steps=100000000):
@@ -93,6 +49,7 @@ class Span:
     recorder (the motion node then --wait-recorder, as span.sh starts them)."""
 
     def __init__(self, start, span_file, record_dir=None, motion_args=()):
+        self.file = span_file
         node = lambda exe, *more: [BIN / exe, "--span", span_file, "--dds-config", LOOPBACK, *more]
         self.recorder = start(node("windloads-record", "--out", record_dir), "record") if record_dir else None
         self.sections = [start(node("windloads-section", "--section", str(i)), f"section_{i}") for i in (1, 2, 3)]
@@ -144,19 +101,21 @@ def port_of(url):
 
 
 def raw_request(port, data, timeout=10):
-    """Sends bytes to 127.0.0.1:port and returns everything the server answers until it closes."""
+    """Sends bytes to 127.0.0.1:port and returns what the server answers: up to the end of the
+    answer's headers, or all it sent before it closed (the server keeps a connection open for a
+    while after an answer)."""
     with socket.create_connection(("127.0.0.1", port), timeout=timeout) as s:
         s.sendall(data)
-        chunks = []
-        while True:
+        answer = b""
+        while b"\r\n\r\n" not in answer:
             try:
                 c = s.recv(65536)
             except socket.timeout:
                 break
             if not c:
                 break
-            chunks.append(c)
-        return b"".join(chunks)
+            answer += c
+        return answer
 
 
 @pytest.fixture
@@ -174,15 +133,4 @@ def outdir(request):
 def processes(outdir):
     """start(argv, name) starts a Process logging to outdir/name.log; every one started is
     killed by its pid when the test ends, pass or fail."""
-    started = []
-
-    def start(argv, name):
-        p = Process(argv, outdir / f"{name}.log")
-        started.append(p)
-        return p
-
-    try:
-        yield start
-    finally:
-        for p in reversed(started):
-            p.kill()
+    yield from started_processes(outdir)

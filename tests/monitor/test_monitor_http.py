@@ -1,10 +1,12 @@
 """The monitor's HTTP side against a running lock-step span of three sections: unknown paths,
 methods and malformed requests; a hundred connections at once; clients that vanish mid-stream
-or stop reading; bad --listen and a port in use.  After each abuse the monitor still answers and
-the span's steps still advance.  Domain 91 (and 92 for the options).
+or stop reading; a second monitor that joins while the first stalls and dies; bad --listen
+and a port in use.  After each abuse the monitor still answers and the span's steps still
+advance.  Domain 91 (and 92 for the options).
 """
 
 import json
+import signal
 import socket
 import struct
 import threading
@@ -175,6 +177,23 @@ def test_clients_that_vanish_or_stop_reading_mid_stream(running):
     assert eventually(lambda: streams_fit(4), 60, interval=0.5)
     opened[2][0].close()
     goes_on(span, monitor, url)
+
+
+def test_a_monitor_joins_stalls_and_leaves_a_running_span_unnoticed(running, processes):
+    span, first, _ = running
+    # A second monitor joins the running span and sees it advance.
+    second, url = start_monitor(processes, span.file, name="second")
+    assert eventually(lambda: (node(state(url), "motion") or {}).get("last_step", -1) > 0, 60), state(url)
+    # The first stalls (SIGSTOP: its readers fill, its sockets stop), then dies without a goodbye:
+    # the span's time master goes on each time, lock-step, so every section still answers.
+    first.signal(signal.SIGSTOP)
+    for _ in range(3):  # heartbeats a second apart: seconds of a stalled monitor
+        goes_on(span, second, url)
+    first.signal(signal.SIGKILL)
+    assert first.wait(30) is not None
+    goes_on(span, second, url)
+    s = state(url)
+    assert all(n["status"] == "alive" for n in s["nodes"] if n["kind"] in ("section", "motion")), s["nodes"]
 
 
 def test_bad_listen_and_a_port_in_use_exit_2_with_a_clear_message(processes, tmp_path):

@@ -2,8 +2,9 @@
 driven by Selenium (python3-selenium).  A 3-section span (recorder, sections, forced motion at a
 fixed rate) and the monitor; the page fills every section's plots and lists every node alive; a
 section stopped with SIGSTOP is marked lost within the lease plus 2 s, and alive again once it
-continues; the browser's console holds no error.  Screenshots (monitor.png, and monitor_lost.png
-with the section stopped) and the console are written to the test's output folder.  Domain 90.
+continues; the page loads nothing but from the monitor; the browser's console holds no error.
+Screenshots (monitor.png, and monitor_lost.png with the section stopped) and the console are
+written to the test's output folder.  Domain 90.
 """
 
 import json
@@ -119,6 +120,9 @@ def test_page_plots_every_section_and_marks_a_stopped_section_lost_then_alive(pr
             assert eventually(lambda: state(url)["last_step"] > before + 250, 60), state(url)
             screenshot(driver, outdir / "monitor.png")
 
+            # Nothing loaded from anywhere but the monitor.
+            loaded = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
+            assert loaded and all(r.startswith(url) for r in loaded), loaded
             console = driver.get_log("browser")
             (outdir / "console.json").write_text(json.dumps(console, indent=1))
             errors = [e for e in console if e.get("level") == "SEVERE"]

@@ -15,7 +15,8 @@
 #   --monitor      instead: the cost of windloads-monitor.  The default span (akashi_8, lock-step,
 #                  span.sh) run without and with the monitor beside it (a stream client attached,
 #                  as a page would be), alternated, R runs each (--runs, default 5): the median
-#                  steps/s of each side and their ratio, and the monitor's CPU per step; DIR/monitor.csv
+#                  steps/s of each side and their ratio, the median of the run-by-run ratios,
+#                  and the monitor's CPU per step; DIR/monitor.csv
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # shellcheck source=launch_scripts/lib.sh
@@ -37,7 +38,7 @@ while (($#)); do
     --sections-per-process) per_process="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) windloads_help 18; exit 0 ;;
+    -h|--help) windloads_help 19; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -89,6 +90,13 @@ if not without or not with_:
     sys.exit("bench.sh: no summary lines (see the logs beside monitor.csv)")
 a, b = statistics.median(without), statistics.median(with_)
 print(f"median steps/s without the monitor {a:.0f}, with {b:.0f}: ratio {b / a:.3f} ({100 * (b / a - 1):+.1f}%)")
+# Each run's with/without beside the without that ran just before it: the pairs keep the ratio
+# meaningful when the machine's speed drifts during the session.
+rate = {(r["run"], r["side"]): float(r["steps_per_s"]) for r in rows if r["steps_per_s"] not in ("", "nan")}
+pairs = [rate[(n, "with")] / rate[(n, "without")] for n in sorted({r["run"] for r in rows}, key=int)
+         if (n, "with") in rate and (n, "without") in rate]
+if pairs:
+    print(f"paired ratio with/without: median {statistics.median(pairs):.3f} (runs: {', '.join(f'{p:.3f}' for p in pairs)})")
 if cpu:
     print(f"monitor CPU per step: median {statistics.median(cpu):.1f} us (runs: {', '.join(f'{c:.1f}' for c in cpu)})")
 PY

@@ -267,17 +267,14 @@ int run(int argc, char** argv) {
     const double period = 1.0 / kFrameRate;
     long long frames = 0;
     double next_frame = nodes::now_seconds();
-    while (!signal.requested()) {
-        const double wait = next_frame - nodes::now_seconds();
-        if (wait > 0) waitset.wait(static_cast<dds_duration_t>(wait * 1e9));
-        if (signal.requested()) break;
-        const double now = nodes::now_seconds();
+    // What the readers hold, into the state (Motion before Load: a committed step's motion, then
+    // its load).
+    auto take_samples = [&](double now) {
         load_samples.clear();
         motion_samples.clear();
         gust_samples.clear();
         beat_samples.clear();
         timing_samples.clear();
-        // Motion before Load: a committed step's motion, then its load.
         motions->take(motion_samples);
         loads.take(load_samples);
         if (gusts) gusts->take(gust_samples);
@@ -288,6 +285,13 @@ int run(int argc, char** argv) {
         for (const auto& g : gust_samples) state.gust(g);
         for (const auto& b : beat_samples) state.heartbeat(b, now);
         for (const auto& t : timing_samples) state.timing(t, now);
+    };
+    while (!signal.requested()) {
+        const double wait = next_frame - nodes::now_seconds();
+        if (wait > 0) waitset.wait(static_cast<dds_duration_t>(wait * 1e9));
+        if (signal.requested()) break;
+        const double now = nodes::now_seconds();
+        take_samples(now);
         if (!every_motion && state.motion_source() == monitor::MotionSource::topic) {
             every_motion = true;
             motions.reset();
@@ -303,6 +307,7 @@ int run(int argc, char** argv) {
         next_frame += period;
         if (next_frame < now) next_frame = now + period;  // late (a stalled machine): no burst to catch up
     }
+    take_samples(nodes::now_seconds());  // what came since the last frame counts in the last line
     ring.stop();
     server.stop();
     http.join();

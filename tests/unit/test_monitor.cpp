@@ -169,6 +169,38 @@ TEST(MonitorState, TrialsAndInvalidLoadsAreNotPlottedButCounted) {
     EXPECT_EQ(json::parse(state.state_json(0.0)).at("sections")[0], counts) << "/api/state: the same counts";
 }
 
+TEST(MonitorState, TheGustAtEachSectionIsPlottedWithItsRange) {
+    MonitorState state(three_sections(true), 3.0, 30.0);
+    const json layout = json::parse(state.layout_json());
+    EXPECT_EQ(layout.at("gust"), true);
+    const auto time = column(layout, "gust_columns", "time");
+    const auto w = column(layout, "gust_columns", "w");
+    const auto w_min = column(layout, "gust_columns", "w_min");
+    const auto w_max = column(layout, "gust_columns", "w_max");
+    const auto samples = column(layout, "gust_columns", "samples");
+    for (int k = 0; k < 50; ++k) {  // the generator runs ahead: many samples between two frames
+        windloads_Gust g{};
+        g.section_id = 3;
+        g.time = 0.01 * k;
+        g.u = 1.0;
+        g.w = k == 20 ? -4.0 : 0.1 * k;
+        state.gust(g);
+    }
+    windloads_Gust unknown{};
+    unknown.section_id = 9;  // not a section of the span: ignored
+    state.gust(unknown);
+    const json f = json::parse(state.frame(0.0));
+    ASSERT_EQ(f.at("gust").size(), 1u);
+    const json& p = f.at("gust")[0];
+    EXPECT_EQ(p[0], 3);
+    EXPECT_EQ(p[samples], 50);
+    EXPECT_DOUBLE_EQ(p[time].get<double>(), 0.49);
+    EXPECT_DOUBLE_EQ(p[w].get<double>(), 4.9);
+    EXPECT_DOUBLE_EQ(p[w_min].get<double>(), -4.0) << "the dip between two points is kept";
+    EXPECT_DOUBLE_EQ(p[w_max].get<double>(), 4.9);
+    EXPECT_EQ(f.at("sections")[2].at("gusts"), 50);
+}
+
 TEST(MonitorState, ACommittedStepPlotsItsLastTrialsMotion) {
     MonitorState state(three_sections(), 3.0, 30.0);
     const json layout = json::parse(state.layout_json());

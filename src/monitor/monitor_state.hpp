@@ -89,8 +89,11 @@ public:
     // the counts per section, the nodes, timing and iterations.
     std::string state_json(double now);
 
-    const NodeTable& nodes() const { return nodes_; }
-    const IterationStats& iterations() const { return iterations_; }
+    // The nodes' status changes up to `now` since the previous call (NodeTable::take_changes).
+    std::vector<NodeChange> node_changes(double now) {
+        nodes_.update(now);
+        return nodes_.take_changes();
+    }
     long long loads_seen() const { return loads_seen_; }
     // Steps seen in the loads: the newest minus the oldest committed step of any section, plus 1.
     long long steps_seen() const { return first_step_ < 0 ? 0 : last_step_ - first_step_ + 1; }

@@ -72,4 +72,14 @@ void NodeTable::update(double now) {
     }
 }
 
+std::vector<NodeChange> NodeTable::take_changes() {
+    std::vector<NodeChange> changes;
+    for (auto& r : rows_) {
+        if (r.status == r.reported) continue;
+        r.reported = r.status;
+        changes.push_back({r.kind, r.id, r.status, r.heard ? static_cast<long long>(r.last.last_step) : -1});
+    }
+    return changes;
+}
+
 }  // namespace windloads::monitor

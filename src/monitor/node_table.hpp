@@ -27,6 +27,14 @@ struct NodeRow {
     long long beats = 0;
     int times_lost = 0;  // how often it went lost (and came back, or not)
     NodeStatus status = NodeStatus::unheard;
+    NodeStatus reported = NodeStatus::unheard;  // as take_changes() last gave it
+};
+
+struct NodeChange {
+    int kind = 0;
+    int id = -1;
+    NodeStatus status = NodeStatus::unheard;
+    long long last_step = -1;  // of its last beat (-1: none)
 };
 
 class NodeTable {
@@ -37,6 +45,10 @@ public:
     void heard(const windloads_Heartbeat& beat, double now);
     // Moves every node to its status at `now` (lost after the lease without a beat).
     void update(double now);
+    // The nodes whose status changed since the previous call (first heard, lost, alive again,
+    // finished, failed), for the monitor's log; a change and its reversal between two calls
+    // are not reported.
+    std::vector<NodeChange> take_changes();
     // Sorted by kind (section, motion, recorder, gust) then id.
     const std::vector<NodeRow>& rows() const { return rows_; }
     double lease() const { return lease_; }

@@ -76,7 +76,9 @@ Options:
                        Security the monitor's role is 'monitor' (launch_scripts/make_certs.sh)
   --help               this text
 
-Prints the URL once it listens; at the end (SIGINT, SIGTERM) a line
+Prints the URL once it listens, a line for each node's change of status
+  windloads-monitor: section 2 lost (last step 1234)
+(first heard: alive; lost, alive again, finished, failed), and at the end (SIGINT, SIGTERM)
   windloads-monitor: steps=N loads=L frames=F cpu_s=T cpu_us_per_step=C
 Exit status: 0 stopped by a signal, 1 DDS or I/O failure, 2 bad option or config, a --listen
 that does not parse, or an address it cannot listen on (in use, not this machine's).
@@ -299,6 +301,12 @@ int run(int argc, char** argv) {
             std::fprintf(stderr, "windloads-monitor: the time master's motion is not the span's forced motion: reading every section's Motion\n");
         }
         ring.publish(state.frame(now));
+        for (const auto& c : state.node_changes(now)) {
+            std::printf("windloads-monitor: %s", monitor::kind_name(c.kind));
+            if (c.id >= 0) std::printf(" %d", c.id);
+            std::printf(" %s (last step %lld)\n", monitor::status_name(c.status), c.last_step);
+            std::fflush(stdout);
+        }
         if (++frames % 5 == 0) {  // /api/state about 6 times a second
             std::string s = state.state_json(now);
             std::lock_guard<std::mutex> lock(state_mutex);

@@ -116,6 +116,10 @@ def test_page_plots_every_section_and_marks_a_stopped_section_lost_then_alive(pr
             assert back <= 1.0 + 2.0, f"alive again {back:.2f} s after SIGCONT (a redraw takes {draw_ms} ms)"
             lost_row = driver.find_element(By.CSS_SELECTOR, 'tr[data-node="section-2"]')
             assert lost_row.find_elements(By.TAG_NAME, "td")[6].text == "1", "times lost"
+            # The monitor's log says so too: lost, then alive again.
+            log = monitor.log()
+            assert "windloads-monitor: section 2 lost" in log, log
+            assert log.index("windloads-monitor: section 2 lost") < log.rindex("windloads-monitor: section 2 alive"), log
             # The plots go on after the stop; then the picture for the docs.
             before = state(url)["last_step"]
             assert eventually(lambda: state(url)["last_step"] > before + 250, 60), state(url)

@@ -332,6 +332,37 @@ TEST(MonitorNodeTable, LostAfterTheLeaseAliveWhenItBeatsAgain) {
     EXPECT_EQ(t.rows()[1].status, NodeStatus::lost);
 }
 
+TEST(MonitorNodeTable, EachChangeOfStatusIsReportedOnce) {
+    NodeTable t(3.0);
+    t.expect(windloads_NODE_SECTION, 1);
+    EXPECT_TRUE(t.take_changes().empty()) << "expected, not heard: nothing to say";
+    t.heard(beat(windloads_NODE_SECTION, 1, windloads_NODE_RUNNING, 5), 1.0);
+    auto c = t.take_changes();
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].kind, windloads_NODE_SECTION);
+    EXPECT_EQ(c[0].id, 1);
+    EXPECT_EQ(c[0].status, NodeStatus::alive);
+    EXPECT_EQ(c[0].last_step, 5);
+    t.heard(beat(windloads_NODE_SECTION, 1, windloads_NODE_RUNNING, 6), 2.0);
+    EXPECT_TRUE(t.take_changes().empty()) << "still alive";
+    t.update(5.5);
+    c = t.take_changes();
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].status, NodeStatus::lost);
+    EXPECT_EQ(c[0].last_step, 6);
+    t.update(6.0);
+    t.heard(beat(windloads_NODE_MOTION, -1, windloads_NODE_FINISHED, 9), 6.0);
+    t.heard(beat(windloads_NODE_SECTION, 1, windloads_NODE_RUNNING, 7), 6.0);
+    c = t.take_changes();
+    ASSERT_EQ(c.size(), 2u) << "the section back, the motion source heard finished";
+    EXPECT_EQ(c[0].status, NodeStatus::alive);
+    EXPECT_EQ(c[1].kind, windloads_NODE_MOTION);
+    EXPECT_EQ(c[1].status, NodeStatus::finished);
+    t.update(20.0);
+    t.heard(beat(windloads_NODE_SECTION, 1, windloads_NODE_RUNNING, 8), 20.0);
+    EXPECT_TRUE(t.take_changes().empty()) << "lost and back between two calls: no change to report";
+}
+
 TEST(MonitorState, NodesGoToThePageWithTheirStatusAndCounters) {
     MonitorState state(three_sections(true), 3.0, 30.0, 5);
     json f = json::parse(state.frame(0.0));

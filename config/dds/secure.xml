@@ -2,7 +2,7 @@
 <!-- loopback.xml with DDS Security: authentication (PKI-DH), access control (signed governance
      and permissions) and encryption of discovery, liveliness and data.  The material comes from
      launch_scripts/make_certs.sh DIR; every process sets WINDLOADS_CERTS=DIR and WINDLOADS_ROLE
-     (section, motion, gust or recorder).  The plugins are Debian's (libddsc0debian). -->
+     (section, motion, gust, recorder or monitor).  The plugins are Debian's (libddsc0debian). -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
     <General><Interfaces><NetworkInterface address="127.0.0.1"/></Interfaces><AllowMulticast>false</AllowMulticast></General>

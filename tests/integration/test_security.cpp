@@ -43,6 +43,10 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     // The monitor under its own role (read permissions only) watches the whole session.
     Process monitor(as(ours, "monitor", secure, {kBin + "/windloads-monitor", "--span", span.string(), "--listen", "127.0.0.1:0"}),
                     (dir / "monitor.log").string());
+    // Once it hears the section, its handshake with it is done (seconds on a busy machine): from
+    // then on it can receive the section's loads.
+    ASSERT_TRUE(test_support::eventually([&] { return monitor.log().find("windloads-monitor: section 1 alive") != std::string::npos; }, 120))
+        << monitor.log();
     auto motion = [&](const std::string& certs, const std::string& role, const std::string& config, const std::string& name) {
         Process m(as(certs, role, config, {kBin + "/windloads-motion", "--span", span.string(), "--quiet"}), (dir / (name + ".log")).string());
         const auto st = m.wait(120);

@@ -31,6 +31,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Python3 COMPONENTS Interpreter)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # libcpp-httplib-dev: the monitor's HTTP server
 
 # ---------------------------------------------------------------------------------------------
 # Layout.  The build tree is laid out like an installed one (bin/, lib/, share/windloads/), so the
@@ -63,6 +65,8 @@ foreach(script ${windloads_plot_scripts})
   get_filename_component(script_name ${script} NAME)
   file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${script} ${build_data}/plots/${script_name} SYMBOLIC)
 endforeach()
+# The monitor's page (windloads-monitor serves it from data_directory()/monitor).
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/monitor/web ${build_data}/monitor SYMBOLIC)
 
 # ---------------------------------------------------------------------------------------------
 # Public libraries: shared, versioned, exported as windloads::<name> (include/windloads/ is their API).
@@ -172,11 +176,19 @@ target_link_libraries(windloads-bench PRIVATE windloads_span_config windloads_wi
 # Process wiring: one small main() per node over a shared support file.
 windloads_private_library(windloads_nodes src/nodes/node_support.cpp src/nodes/section_service.cpp)
 target_link_libraries(windloads_nodes PUBLIC windloads_dds windloads_cli)
-foreach(node section motion record gust)
+foreach(node section motion record gust monitor)
   add_executable(windloads-${node} src/nodes/${node}_main.cpp)
   target_link_libraries(windloads-${node} PRIVATE windloads_nodes)
 endforeach()
 target_link_libraries(windloads-record PRIVATE windloads_tools)  # the record file format
+
+# The monitor: what it shows and sends (decimation, nodes, iterations, frames, JSON, HTTP routes),
+# no DDS and no HTTP library (the wire types are plain structs); windloads-monitor wires it.
+windloads_private_library(windloads_monitor src/monitor/decimator.cpp src/monitor/node_table.cpp
+                          src/monitor/iteration_stats.cpp src/monitor/frame_ring.cpp src/monitor/monitor_state.cpp
+                          src/monitor/listen_address.cpp src/monitor/http_routes.cpp)
+target_link_libraries(windloads_monitor PUBLIC windloads_span_config windloads_idl)
+target_link_libraries(windloads-monitor PRIVATE windloads_monitor PkgConfig::CPP_HTTPLIB)
 
 add_executable(windloads-solver src/tools/solver_main.cpp)
 target_link_libraries(windloads-solver PRIVATE windloads_client windloads_structure windloads_cli)
@@ -196,7 +208,7 @@ foreach(example windloads-client-example windloads-fortran-example)
   target_compile_options(${example} PRIVATE -ffp-contract=off)
 endforeach()
 
-set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-solver
+set(windloads_executables windloads-section windloads-motion windloads-record windloads-gust windloads-monitor windloads-solver
     windloads-validate windloads-fit windloads-flutter windloads-buffeting windloads-bench windloads-client-example
     windloads-fortran-example)
 
@@ -212,6 +224,7 @@ install(FILES ${PROJECT_BINARY_DIR}/include/windloads/version.hpp DESTINATION ${
 install(DIRECTORY config/ DESTINATION ${windloads_datadir}/config)
 install(FILES ${windloads_plot_scripts} DESTINATION ${windloads_datadir}/plots)
 install(FILES idl/windloads.idl DESTINATION ${windloads_datadir}/idl)
+install(DIRECTORY src/monitor/web/ DESTINATION ${windloads_datadir}/monitor)
 # The experiment scripts; setting up, testing and fuzzing are the repository's business.
 install(DIRECTORY launch_scripts/ DESTINATION ${windloads_datadir}/launch_scripts USE_SOURCE_PERMISSIONS
         PATTERN setup.sh EXCLUDE PATTERN run_tests.sh EXCLUDE PATTERN fuzz.sh EXCLUDE)

@@ -23,10 +23,14 @@ add_executable(windloads-unit-tests
   unit/test_search_path.cpp
   unit/test_gust_transfer.cpp
   unit/test_buffeting.cpp
-  unit/test_record_statistics.cpp)
+  unit/test_record_statistics.cpp
+  unit/test_monitor.cpp)
+# nlohmann-json3-dev: the monitor's tests parse the JSON the page gets.
+find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(windloads-unit-tests PRIVATE windloads_tools windloads_cli windloads_span_config windloads_fit windloads_wind
-                      windloads_structure GTest::gtest_main)
-target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+                      windloads_structure windloads_monitor nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(windloads-unit-tests PRIVATE WINDLOADS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+                           WINDLOADS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(windloads-unit-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_executable(windloads-integration-tests integration/test_span_network.cpp integration/test_section_faults.cpp
@@ -47,7 +51,7 @@ set_target_properties(windloads-fortran-module-check PROPERTIES
   Fortran_MODULE_DIRECTORY ${PROJECT_BINARY_DIR}/private/fortran-module-check)  # not the example's: both build at once
 
 add_dependencies(windloads-integration-tests windloads-fortran-module-check windloads-section windloads-motion windloads-record
-                 windloads-validate windloads-bench windloads-fit windloads-gust
+                 windloads-validate windloads-bench windloads-fit windloads-gust windloads-monitor
                  windloads-solver windloads-flutter windloads-buffeting windloads-client-example windloads-fortran-example)
 gtest_discover_tests(windloads-integration-tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS integration)
 
@@ -77,4 +81,17 @@ foreach(test ${windloads_python_tests})
   if(test IN_LIST windloads_python_process_tests)
     set_property(TEST python.${test} APPEND PROPERTY LABELS integration)
   endif()
+endforeach()
+
+# ---------------------------------------------------------------------------------------------
+# The monitor from outside (pytest): its HTTP side against a running span, and its page in a real
+# browser (Debian's chromium, chromium-driver, python3-selenium).  Each test leaves what a person
+# looks at (screenshots, the browser's console, every process's log) in tests/monitor/<test>/ of
+# the build tree.  DDS domains 90-99.
+foreach(test test_monitor_http test_monitor_browser)
+  add_test(NAME monitor.${test}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/monitor/${test}.py)
+  set_tests_properties(monitor.${test} PROPERTIES
+    ENVIRONMENT "WINDLOADS_BIN_DIR=$<TARGET_FILE_DIR:windloads-section>;WINDLOADS_SOURCE_DIR=${PROJECT_SOURCE_DIR};WINDLOADS_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/monitor"
+    LABELS "integration;monitor" TIMEOUT 600)
 endforeach()

@@ -59,6 +59,13 @@ struct CoupledRun {
         return a;
     }
     std::string log(const std::string& n) const { return (dir / (n + ".log")).string(); }
+    // What a client of this run's sections needs: its domain, the loopback DDS config.
+    ClientOptions client_options() const {
+        ClientOptions o;
+        o.domain = domain;
+        o.dds_config = kConfig + "/dds/loopback.xml";
+        return o;
+    }
     std::string text(const std::string& n) const { return test_support::read_text((dir / n).string()); }
 };
 
@@ -134,10 +141,7 @@ TEST(CouplingNetwork, BuffetingRunWithTheGustNodeEqualsTheInProcessRunBitForBit)
 TEST(CouplingNetwork, TrialCommitAndRollbackAreBitIdenticalToTheModel) {
     CoupledRun r("rollback", 52, {{"akashi", 35.0}}, 10);
     Process section(r.section(1), r.log("s1"));
-    ClientOptions o;
-    o.domain = r.domain;
-    o.dds_config = kConfig + "/dds/loopback.xml";
-    Client client({1}, o);
+    Client client({1}, r.client_options());
     client.wait_for_sections(60);
     const auto span = config::load_span_file(r.span.string());
     const aero::SectionModel model(config::section_parameters(span, span.sections[0]));
@@ -182,9 +186,7 @@ TEST(CouplingNetwork, RollbackInGustyWindReplaysTheSameLoads) {
     Process section(r.section(1), r.log("s1"));
     Process gust({kBin + "/windloads-gust", "--span", r.span.string(), "--dds-config", kConfig + "/dds/loopback.xml", "--quiet"},
                  r.log("gust"));
-    ClientOptions o;
-    o.domain = r.domain;
-    o.dds_config = kConfig + "/dds/loopback.xml";
+    ClientOptions o = r.client_options();
     o.timeout = 20.0;
     Client client({1}, o);
     client.wait_for_sections(60);
@@ -287,10 +289,7 @@ TEST(CouplingNetwork, AHeldStartOverDdsIsTheSteadyStartAndEqualsTheInProcessRun)
     // At a section: a held start answers like the steady model, is answered again when sent
     // again, and is rejected once a step is committed.
     Process section(r.section(1), r.log("s1b"));
-    ClientOptions o;
-    o.domain = r.domain;
-    o.dds_config = kConfig + "/dds/loopback.xml";
-    Client client({1}, o);
+    Client client({1}, r.client_options());
     client.wait_for_sections(60);
     const auto span = config::load_span_file(r.span.string());
     auto p = config::section_parameters(span, span.sections[0]);

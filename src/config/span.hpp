@@ -19,6 +19,7 @@ struct TopicNames {
     std::string heartbeat = "windloads_heartbeat";
     std::string motion_batch = "windloads_motion_batch";  // several sections per process (MotionBatch)
     std::string load_batch = "windloads_load_batch";
+    std::string timing = "windloads_timing";
 };
 
 enum class Pacing { lock_step, fixed_rate };

@@ -48,9 +48,25 @@ Qos recorder_load_reader_qos() {
 Qos heartbeat_qos() {
     Qos q = reliable_volatile();
     dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-    dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC, DDS_SECS(3));
-    dds_qset_deadline(q.get(), DDS_SECS(3));
+    const auto lease = static_cast<dds_duration_t>(kHeartbeatLeaseSeconds * 1e9);
+    dds_qset_liveliness(q.get(), DDS_LIVELINESS_AUTOMATIC, lease);
+    dds_qset_deadline(q.get(), lease);
     return q;
+}
+
+Qos timing_qos() {
+    Qos q = reliable_volatile();
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+    return q;
+}
+
+Qos monitor_reader_qos(Qos base, int depth, const std::string& partition) {
+    dds_qset_reliability(base.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(base.get(), DDS_DURABILITY_VOLATILE);
+    dds_qset_history(base.get(), DDS_HISTORY_KEEP_LAST, depth);
+    const char* names[] = {partition.c_str(), ""};
+    dds_qset_partition(base.get(), 2, names);
+    return base;
 }
 
 std::string section_partition(int section_id) { return "windloads_section_" + std::to_string(section_id); }

@@ -33,8 +33,19 @@ constexpr int kLoadHistoryDepth = 2048;
 constexpr long kRecorderWindowSteps = kLoadHistoryDepth / 2;
 // Heartbeat: keep-last 1 per node; liveliness (automatic, 3 s lease) and a 3 s deadline tell a
 // silent or dead node.  Only here, not on the data topics: a data deadline would fire whenever a
-// structural solver takes long over a step, which is not a fault.
+// structural solver takes long over a step, which is not a fault.  A node that reads the beats
+// (the motion source, a monitor) judges a peer lost after the same lease: three beats missed.
+constexpr double kHeartbeatLeaseSeconds = 3.0;
 Qos heartbeat_qos();
+// Timing: the time master's latency figures, once a second; reliable, volatile, keep-last 1 (only
+// the newest matters: every sample covers the run so far).
+Qos timing_qos();
+// What a monitor reads with (windloads-monitor): best effort, keep-last `depth` per instance, in
+// the default partition and those named (default: every section's).  A best-effort reader is
+// never waited for: no acknowledgement holds a sample in a writer's history, no reliable flow
+// control throttles a writer for it, and a monitor that stalls or dies costs the span nothing but
+// the sends to it.
+Qos monitor_reader_qos(Qos base, int depth, const std::string& partition = "windloads_section_*");
 
 template <>
 struct TopicDescriptor<windloads_Motion> {
@@ -55,6 +66,11 @@ template <>
 struct TopicDescriptor<windloads_Heartbeat> {
     static const dds_topic_descriptor_t& get() { return windloads_Heartbeat_desc; }
     static Qos qos() { return heartbeat_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_Timing> {
+    static const dds_topic_descriptor_t& get() { return windloads_Timing_desc; }
+    static Qos qos() { return timing_qos(); }
 };
 
 // The batches (several sections per process) take the QoS of what they carry: MotionBatch

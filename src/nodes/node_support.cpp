@@ -66,6 +66,7 @@ const dds::Topic<windloads_MotionBatch>& NodeContext::motion_batch() {
     return created(motion_batch_topic, participant, names.motion_batch);
 }
 const dds::Topic<windloads_LoadBatch>& NodeContext::load_batch() { return created(load_batch_topic, participant, names.load_batch); }
+const dds::Topic<windloads_Timing>& NodeContext::timing() { return created(timing_topic, participant, names.timing); }
 
 void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();

@@ -40,6 +40,7 @@ struct NodeContext {
     const dds::Topic<windloads_Load>& load();
     const dds::Topic<windloads_MotionBatch>& motion_batch();
     const dds::Topic<windloads_LoadBatch>& load_batch();
+    const dds::Topic<windloads_Timing>& timing();
 
     config::TopicNames names;
     dds::Participant participant;
@@ -48,6 +49,7 @@ struct NodeContext {
     std::optional<dds::Topic<windloads_Load>> load_topic;
     std::optional<dds::Topic<windloads_MotionBatch>> motion_batch_topic;
     std::optional<dds::Topic<windloads_LoadBatch>> load_batch_topic;
+    std::optional<dds::Topic<windloads_Timing>> timing_topic;
     dds::Topic<windloads_Heartbeat> heartbeat;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;

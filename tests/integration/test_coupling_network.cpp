@@ -59,6 +59,13 @@ struct CoupledRun {
         return a;
     }
     std::string log(const std::string& n) const { return (dir / (n + ".log")).string(); }
+    // What a client of this run's sections needs: its domain, the loopback DDS config.
+    ClientOptions client_options() const {
+        ClientOptions o;
+        o.domain = domain;
+        o.dds_config = kConfig + "/dds/loopback.xml";
+        return o;
+    }
     std::string text(const std::string& n) const { return test_support::read_text((dir / n).string()); }
 };
 
@@ -71,17 +78,23 @@ long long checkpoint_step(const fs::path& file) {
     std::memcpy(&step, bytes + 16, sizeof step);
     return step;
 }
-}  // namespace
 
-TEST(CouplingNetwork, ImplicitCouplingOverDdsEqualsTheInProcessRunBitForBit) {
-    CoupledRun r("implicit", 51, {{"tsurumi", 150.0}, {"akashi", 40.0}}, 600);
-    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+// Runs the solver over DDS (the span's nodes started by the caller), then in-process, and
+// expects the two records (net.csv, local.csv; logs net.log, local.log) equal byte for byte.
+void expect_dds_run_equals_in_process(const CoupledRun& r) {
     Process net(r.solver("net.csv"), r.log("net"));
     ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
     Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
     ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
     EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
-    EXPECT_NE(net.log().find("implicit coupling"), std::string::npos);
+}
+}  // namespace
+
+TEST(CouplingNetwork, ImplicitCouplingOverDdsEqualsTheInProcessRunBitForBit) {
+    CoupledRun r("implicit", 51, {{"tsurumi", 150.0}, {"akashi", 40.0}}, 600);
+    Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
+    ASSERT_NO_FATAL_FAILURE(expect_dds_run_equals_in_process(r));
+    EXPECT_NE(r.text("net.log").find("implicit coupling"), std::string::npos);
     for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();  // the client said finished
 }
 
@@ -116,11 +129,7 @@ TEST(CouplingNetwork, BuffetingRunWithTheGustNodeEqualsTheInProcessRunBitForBit)
     Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
     Process gust({kBin + "/windloads-gust", "--span", r.span.string(), "--dds-config", kConfig + "/dds/loopback.xml", "--quiet"},
                  r.log("gust"));
-    Process net(r.solver("net.csv"), r.log("net"));
-    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
-    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
-    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
-    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    ASSERT_NO_FATAL_FAILURE(expect_dds_run_equals_in_process(r));
     for (auto* p : {&s1, &s2, &gust}) EXPECT_TRUE(Process::exited_with(p->wait(30), 0)) << p->log();
     // and the gust is really in it: without one the response differs.
     std::ofstream(r.span) << plain;
@@ -132,10 +141,7 @@ TEST(CouplingNetwork, BuffetingRunWithTheGustNodeEqualsTheInProcessRunBitForBit)
 TEST(CouplingNetwork, TrialCommitAndRollbackAreBitIdenticalToTheModel) {
     CoupledRun r("rollback", 52, {{"akashi", 35.0}}, 10);
     Process section(r.section(1), r.log("s1"));
-    ClientOptions o;
-    o.domain = r.domain;
-    o.dds_config = kConfig + "/dds/loopback.xml";
-    Client client({1}, o);
+    Client client({1}, r.client_options());
     client.wait_for_sections(60);
     const auto span = config::load_span_file(r.span.string());
     const aero::SectionModel model(config::section_parameters(span, span.sections[0]));
@@ -180,9 +186,7 @@ TEST(CouplingNetwork, RollbackInGustyWindReplaysTheSameLoads) {
     Process section(r.section(1), r.log("s1"));
     Process gust({kBin + "/windloads-gust", "--span", r.span.string(), "--dds-config", kConfig + "/dds/loopback.xml", "--quiet"},
                  r.log("gust"));
-    ClientOptions o;
-    o.domain = r.domain;
-    o.dds_config = kConfig + "/dds/loopback.xml";
+    ClientOptions o = r.client_options();
     o.timeout = 20.0;
     Client client({1}, o);
     client.wait_for_sections(60);
@@ -264,11 +268,7 @@ TEST(CouplingNetwork, FlutterOnsetOverDdsWithinTwoPercentOfTheFrequencyDomain) {
 TEST(CouplingNetwork, AHeldStartOverDdsIsTheSteadyStartAndEqualsTheInProcessRun) {
     CoupledRun r("held", 120, {{"tsurumi", 120.0}, {"akashi", 40.0}}, 300);
     Process s1(r.section(1), r.log("s1")), s2(r.section(2), r.log("s2"));
-    Process net(r.solver("net.csv"), r.log("net"));
-    ASSERT_TRUE(Process::exited_with(net.wait(240), 0)) << net.log();
-    Process local(r.solver("local.csv", {"--in-process"}), r.log("local"));
-    ASSERT_TRUE(Process::exited_with(local.wait(120), 0)) << local.log();
-    EXPECT_EQ(r.text("net.csv"), r.text("local.csv"));
+    ASSERT_NO_FATAL_FAILURE(expect_dds_run_equals_in_process(r));
     for (auto* s : {&s1, &s2}) EXPECT_TRUE(Process::exited_with(s->wait(30), 0)) << s->log();
     // The same as sections told by their span to start steady...
     const std::string rest_span = r.text("span.yaml");
@@ -289,10 +289,7 @@ TEST(CouplingNetwork, AHeldStartOverDdsIsTheSteadyStartAndEqualsTheInProcessRun)
     // At a section: a held start answers like the steady model, is answered again when sent
     // again, and is rejected once a step is committed.
     Process section(r.section(1), r.log("s1b"));
-    ClientOptions o;
-    o.domain = r.domain;
-    o.dds_config = kConfig + "/dds/loopback.xml";
-    Client client({1}, o);
+    Client client({1}, r.client_options());
     client.wait_for_sections(60);
     const auto span = config::load_span_file(r.span.string());
     auto p = config::section_parameters(span, span.sections[0]);

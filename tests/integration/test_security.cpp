@@ -2,6 +2,7 @@
 // config/dds/secure.xml; intruders without the CA, without permission, or without security.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -39,6 +40,13 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     const std::string ours = (dir / "ours").string(), theirs = (dir / "theirs").string();
     Process section(as(ours, "section", secure, {kBin + "/windloads-section", "--span", span.string(), "--section", "1"}),
                     (dir / "section.log").string());
+    // The monitor under its own role (read permissions only) watches the whole session.
+    Process monitor(as(ours, "monitor", secure, {kBin + "/windloads-monitor", "--span", span.string(), "--listen", "127.0.0.1:0"}),
+                    (dir / "monitor.log").string());
+    // Once it hears the section, its handshake with it is done (seconds on a busy machine): from
+    // then on it can receive the section's loads.
+    ASSERT_TRUE(test_support::eventually([&] { return monitor.log().find("windloads-monitor: section 1 alive") != std::string::npos; }, 120))
+        << monitor.log();
     auto motion = [&](const std::string& certs, const std::string& role, const std::string& config, const std::string& name) {
         Process m(as(certs, role, config, {kBin + "/windloads-motion", "--span", span.string(), "--quiet"}), (dir / (name + ".log")).string());
         const auto st = m.wait(120);
@@ -51,6 +59,10 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     auto [no_write, no_write_log] = motion(ours, "recorder", secure, "no_write");
     EXPECT_TRUE(Process::exited_with(no_write, 1)) << no_write_log;
     EXPECT_NE(no_write_log.find("Not Allowed By Security"), std::string::npos) << no_write_log;
+    // The monitor's identity may not write either.
+    auto [monitor_write, monitor_write_log] = motion(ours, "monitor", secure, "monitor_write");
+    EXPECT_TRUE(Process::exited_with(monitor_write, 1)) << monitor_write_log;
+    EXPECT_NE(monitor_write_log.find("Not Allowed By Security"), std::string::npos) << monitor_write_log;
     // No security at all: nothing to discover.
     auto [insecure, insecure_log] = motion(ours, "motion", plain, "insecure");
     EXPECT_TRUE(Process::exited_with(insecure, 3)) << insecure_log;
@@ -59,5 +71,17 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     ASSERT_TRUE(Process::exited_with(ok, 0)) << ok_log;
     ASSERT_TRUE(Process::exited_with(section.wait(60), 0)) << section.log();
     EXPECT_NE(section.log().find("windloads-section 1: 200 samples"), std::string::npos) << section.log();
+    // The monitor, under its role, read the rightful run's loads (and no other: the intruders made
+    // none).  Its readers are best effort: on a busy machine it may miss some (under security its
+    // receiving costs ~1.7 ms per load), never more than the run had.
+    monitor.signal(SIGTERM);
+    ASSERT_TRUE(Process::exited_with(monitor.wait(30), 0)) << monitor.log();
+    long long steps_seen = -1, loads_seen = -1;
+    const auto line = monitor.log().find("windloads-monitor: steps=");
+    ASSERT_NE(line, std::string::npos) << monitor.log();
+    ASSERT_EQ(std::sscanf(monitor.log().c_str() + line, "windloads-monitor: steps=%lld loads=%lld", &steps_seen, &loads_seen), 2);
+    EXPECT_GE(loads_seen, 1) << monitor.log();
+    EXPECT_LE(loads_seen, 200) << monitor.log();
+    EXPECT_LE(steps_seen, 200) << monitor.log();
     fs::remove_all(dir);
 }

@@ -3,7 +3,8 @@
 # (section, motion, gust, recorder, monitor), and the governance and permissions documents signed
 # by the CA.  Roles: sections read Motion and Gust and write Load; motion sources write Motion and
 # Timing and read Load; the gust node writes Gust; the recorder reads Load; every one of these
-# reads and writes Heartbeat; the monitor (windloads-monitor) reads every topic and writes none.
+# reads and writes Heartbeat; the monitor (windloads-monitor) reads every topic (the batch topics
+# too) and writes none.
 # Use with config/dds/secure.xml: WINDLOADS_CERTS=DIR and WINDLOADS_ROLE=<role> per process
 # (launch_scripts/span.sh --secure DIR does this).
 #
@@ -17,7 +18,7 @@ ca_name="windloads test CA"
 while (($#)); do
   case "$1" in
     --ca-name) ca_name="$2"; shift 2 ;;
-    -h|--help) windloads_help 10; exit 0 ;;
+    -h|--help) windloads_help 11; exit 0 ;;
     -*) echo "make_certs.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) dir="$1"; shift ;;
   esac
@@ -77,7 +78,7 @@ grant() {  # role "published topics" "subscribed topics" (no published topics: n
   grant motion "windloads_motion windloads_motion_batch windloads_timing windloads_heartbeat" "windloads_load windloads_load_batch windloads_heartbeat"
   grant gust "windloads_gust windloads_heartbeat" "windloads_motion windloads_motion_batch windloads_heartbeat"
   grant recorder "windloads_heartbeat" "windloads_load windloads_load_batch windloads_heartbeat"
-  grant monitor "" "windloads_motion windloads_gust windloads_load windloads_heartbeat windloads_timing"
+  grant monitor "" "windloads_motion windloads_motion_batch windloads_gust windloads_load windloads_load_batch windloads_heartbeat windloads_timing"
   echo '</permissions></dds>'
 } >permissions.xml
 openssl smime -sign -in governance.xml -text -out governance.p7s -signer ca_cert.pem -inkey ca_key.pem

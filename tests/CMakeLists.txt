@@ -89,7 +89,7 @@ endforeach()
 # browser (Debian's chromium, chromium-driver, python3-selenium).  Each test leaves what a person
 # looks at (screenshots, the browser's console, every process's log) in tests/monitor/<test>/ of
 # the build tree.  DDS domains 90-99.
-foreach(test test_monitor_http test_monitor_browser)
+foreach(test test_monitor_http test_monitor_browser test_monitor_batches)
   add_test(NAME monitor.${test}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/monitor/${test}.py)
   set_tests_properties(monitor.${test} PROPERTIES

@@ -20,6 +20,7 @@
 #include "monitor/http_routes.hpp"
 #include "monitor/listen_address.hpp"
 #include "monitor/monitor_state.hpp"
+#include "dds/batch.hpp"
 #include "nodes/node_support.hpp"
 #include "windloads/config/search_path.hpp"
 
@@ -30,7 +31,9 @@ namespace {
 const char* kUsage = R"(Usage: windloads-monitor --span NAME|FILE [--listen 127.0.0.1:8080] [options]
 
 A live view of a running span in the browser: open the URL it prints. It reads the span's Load,
-Motion, Gust, Heartbeat and Timing topics and writes nothing (no heartbeat either): it may join a
+Motion, Gust, Heartbeat and Timing topics, and LoadBatch and MotionBatch (the sections of a
+process that hosts several, --sections-per-process: each sample in a batch is shown as if it had
+come alone), and writes nothing (no heartbeat either): it may join a
 running span at any time and leave it, and the span does not notice. Its readers are best effort:
 no writer ever waits for the monitor, and a monitor that stalls or dies costs the span nothing
 but the sends to it.
@@ -54,6 +57,9 @@ span's forced motion (windloads-motion's), computes the other sections' from the
 each load's time (the same numbers: reading every section's Motion would cost the time master a
 send per section and step, on its critical path). With another time master (a structural
 solver: trials and commits, or a motion that is not the span's) it reads every section's.
+Batched sections: the MotionBatch of the first section's group only (the group its heartbeat
+names; at first the group of that id, the first section of the first process), every group's
+once it reads every section's Motion.
 
 HTTP: GET / (the page), /stream (Server-Sent Events: the layout, the last --history seconds of
 frames, then each new one), /api/layout and /api/state (JSON). Any other path: 404; a method other
@@ -225,7 +231,8 @@ int run(int argc, char** argv) {
                      listen.host.c_str());
     }
 
-    // DDS: best-effort readers of every topic, in every section's partition; nothing written.
+    // DDS: best-effort readers of every topic, in every section's partition (and the groups'
+    // for MotionBatch); nothing written.
     dds::Participant participant(static_cast<dds_domainid_t>(domain));
     const dds::Topic<windloads_Load> load_topic(participant, span.topics.load);
     const dds::Topic<windloads_Motion> motion_topic(participant, span.topics.motion);
@@ -233,13 +240,26 @@ int run(int argc, char** argv) {
     const dds::Topic<windloads_Timing> timing_topic(participant, span.topics.timing);
     // Room for a frame's samples per section up to ~30 000 steps/s; beyond, the oldest go.
     constexpr int kDepth = 1024;
-    const dds::Reader<windloads_Load> loads(participant, load_topic, dds::monitor_reader_qos(dds::load_qos(), kDepth));
+    // Load and LoadBatch (sections sharing a process answer in batches): both into the same path.
+    const dds::Topic<windloads_LoadBatch> load_batch_topic(participant, span.topics.load_batch);
+    const dds::LoadIn loads(participant, load_topic, load_batch_topic, dds::monitor_reader_qos(dds::load_qos(), kDepth));
     // Motion: the reference section's only, while the time master's motion is the span's forced
     // motion (see monitor::MotionSource); every section's once it is not.
     std::optional<dds::Reader<windloads_Motion>> motions;
     motions.emplace(participant, motion_topic,
                     dds::monitor_reader_qos(dds::motion_qos(), kDepth, dds::section_partition(state.reference_section())));
     bool every_motion = false;
+    // The same for the batched sections: the reference section's group's MotionBatch (a group's
+    // id is its first section's: at first the reference section's own, until its heartbeat names
+    // another), every group's once every section's Motion is read.
+    const dds::Topic<windloads_MotionBatch> motion_batch_topic(participant, span.topics.motion_batch);
+    std::optional<dds::Reader<windloads_MotionBatch>> motion_batches;
+    int motion_batch_group = state.reference_section();
+    auto read_motion_batches = [&](const std::string& partition) {
+        motion_batches.reset();
+        motion_batches.emplace(participant, motion_batch_topic, dds::monitor_reader_qos(dds::motion_qos(), kDepth, partition));
+    };
+    read_motion_batches(dds::group_partition(motion_batch_group));
     const dds::Reader<windloads_Heartbeat> beats(participant, heartbeat_topic, dds::monitor_reader_qos(dds::heartbeat_qos(), 1));
     const dds::Reader<windloads_Timing> timings(participant, timing_topic, dds::monitor_reader_qos(dds::timing_qos(), 1));
     // The Gust topic only when the span's gust comes over DDS (with DDS Security a node creates
@@ -278,6 +298,7 @@ int run(int argc, char** argv) {
         beat_samples.clear();
         timing_samples.clear();
         motions->take(motion_samples);
+        dds::take_unbatched(*motion_batches, motion_samples);
         loads.take(load_samples);
         if (gusts) gusts->take(gust_samples);
         beats.take(beat_samples);
@@ -285,7 +306,14 @@ int run(int argc, char** argv) {
         for (const auto& m : motion_samples) state.motion(m);
         for (const auto& l : load_samples) state.load(l);
         for (const auto& g : gust_samples) state.gust(g);
-        for (const auto& b : beat_samples) state.heartbeat(b, now);
+        for (const auto& b : beat_samples) {
+            state.heartbeat(b, now);
+            if (!every_motion && b.node_kind == windloads_NODE_SECTION && b.section_id == state.reference_section() &&
+                b.group_id >= 0 && b.group_id != motion_batch_group) {
+                motion_batch_group = b.group_id;
+                read_motion_batches(dds::group_partition(motion_batch_group));
+            }
+        }
         for (const auto& t : timing_samples) state.timing(t, now);
     };
     while (!signal.requested()) {
@@ -298,6 +326,7 @@ int run(int argc, char** argv) {
             every_motion = true;
             motions.reset();
             motions.emplace(participant, motion_topic, dds::monitor_reader_qos(dds::motion_qos(), kDepth));
+            read_motion_batches("windloads_group_*");
             std::fprintf(stderr, "windloads-monitor: the time master's motion is not the span's forced motion: reading every section's Motion\n");
         }
         ring.publish(state.frame(now));

@@ -132,14 +132,17 @@ cleanup() { [[ -n "$roudi_pid" ]] && kill "$roudi_pid" 2>/dev/null; wait 2>/dev/
 trap cleanup EXIT
 trap 'cleanup; exit 130' INT TERM
 
-span_of() {  # sections -> span file
-  local n=$1 span="$out/span_$1.yaml"
+# A span of N Akashi sections 50 m apart: span_of N [STEPS PACING PREFIX] -> its file,
+# $out/[PREFIX_]span_N.yaml (PACING: the motion's pacing keys; default lock-step, $steps steps).
+span_of() {
+  local n=$1 span_steps=${2:-$steps} pacing=${3:-"pacing: lock_step, timeout_s: 30"} prefix=${4:+$4_}
+  local span="$out/${prefix}span_$n.yaml"
   {
-    echo "name: bench_$n"
+    echo "name: ${prefix}bench_$n"
     echo "dds: {domain_id: $domain}"
     echo "time_step: 0.01"
-    echo "steps: $steps"
-    echo "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, frequency_hz: 0.2, ramp_periods: 1, pacing: lock_step, timeout_s: 30}"
+    echo "steps: $span_steps"
+    echo "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, frequency_hz: 0.2, ramp_periods: 1, $pacing}"
     echo "sections:"
     for i in $(seq "$n"); do
       echo "  - {id: $i, y: $((50 * i)), deck: $here/config/decks/akashi.yaml, influence_length: 50, mean_wind_speed: 40}"

@@ -1,19 +1,7 @@
 # Sourced by bench.sh --realtime (which sets $here, $bin, $out, $domain, $seconds, $rt_args and
 # ddsperf_rtt): fixed-rate runs, rate x sections, each with the recorder as span.sh starts it.
-rt_span_of() {  # sections rate -> span file
-  local n=$1 rate=$2 span="$out/rt_span_$1.yaml"
-  {
-    echo "name: rt_bench_$n"
-    echo "dds: {domain_id: $domain}"
-    echo "time_step: 0.01"
-    echo "steps: 1000"
-    echo "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, frequency_hz: 0.2, ramp_periods: 1, pacing: fixed_rate, rate_hz: $rate, timeout_s: 10}"
-    echo "sections:"
-    for i in $(seq "$n"); do
-      echo "  - {id: $i, y: $((50 * i)), deck: $here/config/decks/akashi.yaml, influence_length: 50, mean_wind_speed: 40}"
-    done
-  } >"$span"
-  echo "$span"
+rt_span_of() {  # sections rate -> span file (bench.sh's span_of at a fixed rate)
+  span_of "$1" 1000 "pacing: fixed_rate, rate_hz: $2, timeout_s: 10" rt
 }
 rt_run() {  # sections rate label [span.sh options] -> appends a row to realtime.csv, prints it
   local n=$1 rate=$2 label=$3

@@ -26,12 +26,8 @@ structure::AeroelasticSpan system_of(const py::handle& structure_value, const py
     structure::AeroelasticSpan system;
     if (!span_value.is_none()) {
         const auto span = span_argument(span_value);
-        system.structure = config::span_structure(structure, span->config);
-        for (const auto& s : span->config.sections) {
-            system.decks.push_back(s.deck);
-            system.speed_ratio.push_back(s.mean_wind_speed / span->config.sections.front().mean_wind_speed);
-        }
-        system.air_density = air_density ? *air_density : span->config.air_density;
+        system = config::aeroelastic_span(structure, span->config);
+        if (air_density) system.air_density = *air_density;
     } else {
         if (structure.modal()) {
             throw py::value_error("structure: " + structure.file + " is a modal structure: it needs span= (its sections' positions and decks)");

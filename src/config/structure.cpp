@@ -117,6 +117,15 @@ structure::ModalStructure span_structure(const StructureConfig& c, const SpanCon
     return s;
 }
 
+structure::AeroelasticSpan aeroelastic_span(const StructureConfig& c, const SpanConfig& span) {
+    structure::AeroelasticSpan system{span_structure(c, span), {}, {}, span.air_density};
+    for (const auto& sec : span.sections) {
+        system.decks.push_back(sec.deck);
+        system.speed_ratio.push_back(sec.mean_wind_speed / span.sections.front().mean_wind_speed);
+    }
+    return system;
+}
+
 structure::ResponsePoint response_point(const StructureConfig& c, const std::string& name, double y) {
     if (!c.modal()) throw ConfigError(c.file + ": a section oscillator has no mode shapes to place a response point on");
     structure::ResponsePoint point;

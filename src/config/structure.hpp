@@ -44,6 +44,11 @@ StructureConfig load_structure(const std::string& name_or_path);
 // shape table or a shape has no generalized mass.
 structure::ModalStructure span_structure(const StructureConfig& structure, const SpanConfig& span);
 
+// The aeroelastic system of a span on these modes (windloads-flutter --span, Python flutter(span=)):
+// span_structure, each section's deck and its speed over the first section's, the span's air
+// density.
+structure::AeroelasticSpan aeroelastic_span(const StructureConfig& structure, const SpanConfig& span);
+
 // The modes' shapes at a spanwise position y (a place between sections, e.g. mid-span), linear
 // in each shape table as at the sections; throws ConfigError naming the mode when y lies outside
 // a table.  A modal structure only.

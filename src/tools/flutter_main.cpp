@@ -80,11 +80,7 @@ int run(int argc, char** argv) {
             throw cli::UsageError(span.file + ": model.self_excited is false: without self-excited loads the span has no "
                                               "aeroelastic modes and no flutter");
         }
-        system.structure = config::span_structure(structure_file, span);
-        for (const auto& sec : span.sections) {
-            system.decks.push_back(sec.deck);
-            system.speed_ratio.push_back(sec.mean_wind_speed / span.sections.front().mean_wind_speed);
-        }
+        system = config::aeroelastic_span(structure_file, span);
         system.air_density = args.number("--air-density", span.air_density);
     } else {
         if (structure_file.modal()) {

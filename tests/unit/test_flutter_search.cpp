@@ -257,11 +257,7 @@ TEST(FlutterSearch, StaticDivergenceOfASpanIsItsSectionsClosedForm) {
     // Phi_Ma(inf) = 1 (b_j = 0.025, 7.098).  Flutter (51.84 m/s) comes first.
     const auto span = config::load_span_file(WINDLOADS_CONFIG_DIR "/spans/akashi_8.yaml");
     const auto c = config::load_structure_file(WINDLOADS_CONFIG_DIR "/structures/akashi_span_modes.yaml");
-    structure::AeroelasticSpan system{config::span_structure(c, span), {}, {}, span.air_density};
-    for (const auto& s : span.sections) {
-        system.decks.push_back(s.deck);
-        system.speed_ratio.push_back(1.0);
-    }
+    const auto system = config::aeroelastic_span(c, span);  // akashi_8: every section at 40 m/s
     const auto& deck = span.sections[0].deck;
     const double wa = 2.0 * kPi * 0.150, B = deck.width;
     const double u_div = std::sqrt(2.0 * 3.312e6 * wa * wa / (span.air_density * B * B * deck.moment_slope));

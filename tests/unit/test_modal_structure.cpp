@@ -197,11 +197,7 @@ TEST(ModalStructure, FrequencyDomainFlutterOfASpanIsTheSectionsWhenItsModesShare
     // equations are those of one section with the same mass, inertia and frequencies.
     const auto span = config::load_span_file(WINDLOADS_CONFIG_DIR "/spans/akashi_8.yaml");
     const auto c = config::load_structure_file(WINDLOADS_CONFIG_DIR "/structures/akashi_span_modes.yaml");
-    structure::AeroelasticSpan system{config::span_structure(c, span), {}, {}, span.air_density};
-    for (const auto& s : span.sections) {
-        system.decks.push_back(s.deck);
-        system.speed_ratio.push_back(1.0);
-    }
+    const auto system = config::aeroelastic_span(c, span);  // akashi_8: every section at 40 m/s
     structure::SectionOscillator section;
     section.mass = 23000.0;
     section.inertia = 3.312e6;

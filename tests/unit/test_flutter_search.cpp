@@ -210,6 +210,26 @@ bool has_point(const structure::FlutterPoint& f, double speed, int mode) {
     return std::any_of(f.unconverged.begin(), f.unconverged.end(),
                        [&](const structure::UnconvergedPoint& p) { return p.mode == mode && std::abs(p.speed - speed) < 1e-9; });
 }
+
+// The search's two branches against the brute force's at every 16th speed from `first` (every
+// 4 m/s on a 0.25 m/s grid): converged where the brute-force branch lives, and then the same
+// frequency and damping (1e-9); not within 1 m/s of where a brute-force branch is lost (there its
+// 3% rule decides).
+void expect_modes_follow_branches(const structure::SectionOscillator& s, const aero::DeckAerodynamics& deck, const BruteBranches& b,
+                                  std::size_t first) {
+    for (std::size_t i = first; i < b.speed.size(); i += 16) {
+        const double U = b.speed[i];
+        const auto modes = structure::aeroelastic_modes(s, deck, kRho, U);
+        ASSERT_EQ(modes.size(), 2u);
+        for (std::size_t j = 0; j < 2; ++j) {
+            if (std::abs(U - b.lost_at[j]) < 1.0) continue;
+            EXPECT_EQ(modes[j].converged, static_cast<bool>(b.alive[i][j])) << "mode " << j << " at " << U << " m/s";
+            if (!b.alive[i][j] || !modes[j].converged) continue;
+            EXPECT_NEAR(modes[j].frequency, hz_of(b.lambda[i][j]), 1e-9) << "mode " << j << " at " << U << " m/s";
+            EXPECT_NEAR(modes[j].damping, damping_of(b.lambda[i][j]), 1e-9) << "mode " << j << " at " << U << " m/s";
+        }
+    }
+}
 }  // namespace
 
 TEST(FlutterSearch, StaticDivergenceBeforeFlutterIsReportedAsSuch) {
@@ -282,18 +302,7 @@ TEST(FlutterSearch, CloselySpacedModesKeepTheirOwnBranches) {
     ASSERT_TRUE(std::isinf(b.lost_at[1]));
     ASSERT_GT(b.lost_at[0], 60.0);
     ASSERT_LT(b.lost_at[0], 90.0);
-    for (std::size_t i = 0; i < b.speed.size(); i += 16) {  // every 4 m/s
-        const double U = b.speed[i];
-        const auto modes = structure::aeroelastic_modes(s, deck, kRho, U);
-        ASSERT_EQ(modes.size(), 2u);
-        for (std::size_t j = 0; j < 2; ++j) {
-            if (std::abs(U - b.lost_at[j]) < 1.0) continue;  // where the brute force's 3% rule decides
-            EXPECT_EQ(modes[j].converged, static_cast<bool>(b.alive[i][j])) << "mode " << j << " at " << U << " m/s";
-            if (!b.alive[i][j] || !modes[j].converged) continue;
-            EXPECT_NEAR(modes[j].frequency, hz_of(b.lambda[i][j]), 1e-9) << "mode " << j << " at " << U << " m/s";
-            EXPECT_NEAR(modes[j].damping, damping_of(b.lambda[i][j]), 1e-9) << "mode " << j << " at " << U << " m/s";
-        }
-    }
+    ASSERT_NO_FATAL_FAILURE(expect_modes_follow_branches(s, deck, b, 0));
     // The flutter point, on the default grid and on a coarse one (5 m/s: the branches must be
     // followed between grid speeds, not only at them).
     const auto reference = brute_flutter(points_at, b);
@@ -319,17 +328,7 @@ TEST(FlutterSearch, NearlyEqualFrequenciesAreFollowedThroughTheirVeering) {
     const auto b = brute_branches(points_at, structural_eigenvalues(s), 0.25, 100.0, 0.25);
     ASSERT_TRUE(std::isinf(b.lost_at[0]));
     ASSERT_GT(b.lost_at[1], 55.0);
-    for (std::size_t i = 3; i < b.speed.size(); i += 16) {
-        const double U = b.speed[i];
-        const auto modes = structure::aeroelastic_modes(s, deck, kRho, U);
-        for (std::size_t j = 0; j < 2; ++j) {
-            if (std::abs(U - b.lost_at[j]) < 1.0) continue;
-            EXPECT_EQ(modes[j].converged, static_cast<bool>(b.alive[i][j])) << "mode " << j << " at " << U << " m/s";
-            if (!b.alive[i][j] || !modes[j].converged) continue;
-            EXPECT_NEAR(modes[j].frequency, hz_of(b.lambda[i][j]), 1e-9) << "mode " << j << " at " << U << " m/s";
-            EXPECT_NEAR(modes[j].damping, damping_of(b.lambda[i][j]), 1e-9) << "mode " << j << " at " << U << " m/s";
-        }
-    }
+    ASSERT_NO_FATAL_FAILURE(expect_modes_follow_branches(s, deck, b, 3));
     ASSERT_EQ(brute_flutter(points_at, b).mode, -1);
     const double wa = 2.0 * kPi * s.pitch_frequency;
     const double u_div = std::sqrt(2.0 * s.inertia * wa * wa / (kRho * deck.width * deck.width * deck.moment_slope));

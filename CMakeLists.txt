@@ -183,11 +183,13 @@ endforeach()
 target_link_libraries(windloads-record PRIVATE windloads_tools)  # the record file format
 
 # The monitor: what it shows and sends (decimation, nodes, iterations, frames, JSON, HTTP routes),
-# no DDS and no HTTP library (the wire types are plain structs); windloads-monitor wires it.
+# and what a section tells it (section_summary); no DDS and no HTTP library (the wire types are
+# plain structs); windloads-monitor and windloads-section wire it.
 windloads_private_library(windloads_monitor src/monitor/decimator.cpp src/monitor/node_table.cpp
                           src/monitor/iteration_stats.cpp src/monitor/frame_ring.cpp src/monitor/monitor_state.cpp
-                          src/monitor/listen_address.cpp src/monitor/http_routes.cpp)
+                          src/monitor/listen_address.cpp src/monitor/http_routes.cpp src/monitor/section_summary.cpp)
 target_link_libraries(windloads_monitor PUBLIC windloads_span_config windloads_idl)
+target_link_libraries(windloads-section PRIVATE windloads_monitor)  # the summaries it sends (section_summary)
 target_link_libraries(windloads-monitor PRIVATE windloads_monitor PkgConfig::CPP_HTTPLIB)
 
 add_executable(windloads-solver src/tools/solver_main.cpp)

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # DDS Security material for a span, with openssl: a test CA, one identity per node role
 # (section, motion, gust, recorder, monitor), and the governance and permissions documents signed
-# by the CA.  Roles: sections read Motion and Gust and write Load; motion sources write Motion and
-# Timing and read Load; the gust node writes Gust; the recorder reads Load; every one of these
-# reads and writes Heartbeat; the monitor (windloads-monitor) reads every topic (the batch topics
-# too) and writes none.
+# by the CA.  Roles: sections read Motion and Gust and write Load and their SectionSummary; motion
+# sources write Motion and Timing and read Load; the gust node writes Gust; the recorder reads
+# Load; every one of these reads and writes Heartbeat; the monitor (windloads-monitor) reads the
+# summaries, Heartbeat and Timing, and writes none.
 # Use with config/dds/secure.xml: WINDLOADS_CERTS=DIR and WINDLOADS_ROLE=<role> per process
 # (launch_scripts/span.sh --secure DIR does this).
 #
@@ -74,11 +74,11 @@ grant() {  # role "published topics" "subscribed topics" (no published topics: n
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_permissions.xsd"><permissions>'
   # The *_batch topics: sections sharing a process (MotionBatch in, LoadBatch out).
-  grant section "windloads_load windloads_load_batch windloads_heartbeat" "windloads_motion windloads_motion_batch windloads_gust windloads_heartbeat"
+  grant section "windloads_load windloads_load_batch windloads_summary windloads_heartbeat" "windloads_motion windloads_motion_batch windloads_gust windloads_heartbeat"
   grant motion "windloads_motion windloads_motion_batch windloads_timing windloads_heartbeat" "windloads_load windloads_load_batch windloads_heartbeat"
   grant gust "windloads_gust windloads_heartbeat" "windloads_motion windloads_motion_batch windloads_heartbeat"
   grant recorder "windloads_heartbeat" "windloads_load windloads_load_batch windloads_heartbeat"
-  grant monitor "" "windloads_motion windloads_motion_batch windloads_gust windloads_load windloads_load_batch windloads_heartbeat windloads_timing"
+  grant monitor "" "windloads_summary windloads_heartbeat windloads_timing"
   echo '</permissions></dds>'
 } >permissions.xml
 openssl smime -sign -in governance.xml -text -out governance.p7s -signer ca_cert.pem -inkey ca_key.pem

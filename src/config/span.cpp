@@ -116,6 +116,7 @@ static SpanConfig load_span_file_unguarded(const std::string& path) {
             if (t.has("motion_batch")) span.topics.motion_batch = t.text("motion_batch");
             if (t.has("load_batch")) span.topics.load_batch = t.text("load_batch");
             if (t.has("timing")) span.topics.timing = t.text("timing");
+            if (t.has("summary")) span.topics.summary = t.text("summary");
             t.finish();
         }
         d.finish();

@@ -20,6 +20,7 @@ struct TopicNames {
     std::string motion_batch = "windloads_motion_batch";  // several sections per process (MotionBatch)
     std::string load_batch = "windloads_load_batch";
     std::string timing = "windloads_timing";
+    std::string summary = "windloads_summary";  // each section's SectionSummary, for a monitor
 };
 
 enum class Pacing { lock_step, fixed_rate };

@@ -60,6 +60,14 @@ Qos timing_qos() {
     return q;
 }
 
+Qos summary_qos() {
+    Qos q = make_qos();
+    dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
+    return q;
+}
+
 Qos monitor_reader_qos(Qos base, int depth, const std::string& partition) {
     dds_qset_reliability(base.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_durability(base.get(), DDS_DURABILITY_VOLATILE);

@@ -40,6 +40,11 @@ Qos heartbeat_qos();
 // Timing: the time master's latency figures, once a second; reliable, volatile, keep-last 1 (only
 // the newest matters: every sample covers the run so far).
 Qos timing_qos();
+// SectionSummary: what a section tells a monitor, about 30 times a second (section_summary.hpp).
+// Best effort for writer and readers, volatile, keep-last 1 per section: only the newest
+// matters (its counters cover the run so far), a lost one loses a point, and no reader, slow or
+// gone, ever holds anything in the section's writer or throttles it.
+Qos summary_qos();
 // What a monitor reads with (windloads-monitor): best effort, keep-last `depth` per instance, in
 // the default partition and those named (default: every section's).  A best-effort reader is
 // never waited for: no acknowledgement holds a sample in a writer's history, no reliable flow
@@ -71,6 +76,11 @@ template <>
 struct TopicDescriptor<windloads_Timing> {
     static const dds_topic_descriptor_t& get() { return windloads_Timing_desc; }
     static Qos qos() { return timing_qos(); }
+};
+template <>
+struct TopicDescriptor<windloads_SectionSummary> {
+    static const dds_topic_descriptor_t& get() { return windloads_SectionSummary_desc; }
+    static Qos qos() { return summary_qos(); }
 };
 
 // The batches (several sections per process) take the QoS of what they carry: MotionBatch

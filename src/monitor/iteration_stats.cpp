@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "windloads.h"
+
 namespace windloads::monitor {
 
 void IterationStats::committed(long long step, int iterations) {
@@ -17,16 +19,16 @@ void IterationStats::committed(long long step, int iterations) {
 }
 
 void IterationStats::motion(long long step, int iteration) {
-    if (iteration == 0) {
+    if (iteration == windloads_MOTION_EXPLICIT || iteration == windloads_MOTION_HELD_START) {
         committed(step, 1);
     } else if (iteration > 0) {
         ++trials_;
         if (step != pending_step_) pending_ = 0;
         pending_step_ = step;
         pending_ = std::max(pending_, iteration);
-    } else if (iteration == -1) {
+    } else if (iteration == windloads_MOTION_COMMIT) {
         committed(step, step == pending_step_ ? pending_ : 1);
-    } else if (iteration == -2) {
+    } else if (iteration == windloads_MOTION_ROLLBACK) {
         ++rollbacks_;
         pending_ = 0;
         pending_step_ = -1;

@@ -1,7 +1,8 @@
-// The time master's steps and iterations per step, from the Motion topic of one section (every
-// section gets the same sequence): an explicit step (iteration 0, the forced-motion node or an
-// explicitly coupled solver) is one iteration; an implicit step is its trials (1, 2, ...) up to
-// the commit (-1); a rollback (-2) drops the trials of the step it interrupts.
+// The time master's steps and iterations per step, from the Motion samples one section handled
+// (every section gets the same sequence; SectionSummaryBuilder counts them): an explicit step
+// (iteration 0, the forced-motion node or an explicitly coupled solver) or a held start (-3) is
+// one iteration; an implicit step is its trials (1, 2, ...) up to the commit (-1); a rollback
+// (-2) drops the trials of the step it interrupts.
 #pragma once
 
 #include <array>
@@ -18,6 +19,7 @@ public:
     long long last_step() const { return last_step_; }    // the newest committed (-1: none)
     int last_iterations() const { return last_iterations_; }
     int max_iterations() const { return max_iterations_; }
+    long long iterations() const { return iterations_; }  // of the committed steps, in all
     double mean_iterations() const { return steps_ ? static_cast<double>(iterations_) / static_cast<double>(steps_) : 0.0; }
     long long trials() const { return trials_; }          // trial samples (0 for explicit coupling)
     long long rollbacks() const { return rollbacks_; }

@@ -29,7 +29,8 @@ SpanLayout layout_of(const config::SpanConfig& span, int domain) {
 }
 
 namespace {
-// The channels of each decimator, the ranged ones (min and max kept) first.
+// The channels of a summary's points (SUMMARY_*_CHANNELS, idl/windloads.idl), the ranged ones
+// (min and max kept) first.
 const std::vector<std::string> kLoadChannels = {"lift", "moment", "drag",
                                                 "lift_quasi_static", "lift_self_excited", "lift_buffeting",
                                                 "moment_quasi_static", "moment_self_excited", "moment_buffeting",
@@ -48,10 +49,12 @@ std::vector<std::string> columns(const std::vector<std::string>& channels, std::
     return c;
 }
 
-void write_point(JsonWriter& j, int id, const DecimatedPoint& p) {
-    j.begin_array().integer(id).number(p.time).integer(p.step).integer(static_cast<long long>(p.samples));
-    for (double v : p.last) j.number(v);
-    for (std::size_t i = 0; i < p.min.size(); ++i) j.number(p.min[i]).number(p.max[i]);
+template <std::size_t N, std::size_t R>
+void write_point(JsonWriter& j, const windloads_SectionSummary& p, const double (&last)[N], const double (&min)[R],
+                 const double (&max)[R]) {
+    j.begin_array().integer(p.section_id).number(p.time).integer(p.step).integer(p.samples);
+    for (double v : last) j.number(v);
+    for (std::size_t i = 0; i < R; ++i) j.number(min[i]).number(max[i]);
     j.end_array();
 }
 
@@ -62,18 +65,9 @@ void write_strings(JsonWriter& j, const std::vector<std::string>& v) {
 }
 }  // namespace
 
-const char* motion_source_name(MotionSource s) {
-    switch (s) {
-        case MotionSource::unknown: return "unknown";
-        case MotionSource::span: return "span";
-        case MotionSource::topic: return "topic";
-    }
-    return "unknown";
-}
-
-std::vector<std::string> load_columns() { return columns(kLoadChannels, 3); }
-std::vector<std::string> motion_columns() { return columns(kMotionChannels, 2); }
-std::vector<std::string> gust_columns() { return columns(kGustChannels, 2); }
+std::vector<std::string> load_columns() { return columns(kLoadChannels, windloads_SUMMARY_LOAD_RANGED); }
+std::vector<std::string> motion_columns() { return columns(kMotionChannels, windloads_SUMMARY_MOTION_RANGED); }
+std::vector<std::string> gust_columns() { return columns(kGustChannels, windloads_SUMMARY_GUST_CHANNELS); }
 
 MonitorState::MonitorState(SpanLayout layout, double lease, double frame_rate, int nodes_every)
     : layout_(std::move(layout)), frame_rate_(frame_rate), nodes_every_(std::max(1, nodes_every)), nodes_(lease) {
@@ -95,86 +89,19 @@ MonitorState::Section* MonitorState::section(int id) {
     return nullptr;
 }
 
-void MonitorState::load(const windloads_Load& l) {
-    Section* s = section(l.section_id);
+void MonitorState::summary(const windloads_SectionSummary& p) {
+    Section* s = section(p.section_id);
     if (!s) return;
-    // Only a step's committed load is plotted (an explicit step's or a commit's), as the
-    // recorder keeps them; trials and rollback acknowledgements are not the step's load.
-    if (l.iteration > 0 || l.iteration == windloads_MOTION_ROLLBACK) {
-        if (l.iteration > 0) ++s->trials;
-        return;
-    }
-    ++s->loads_seen;
-    ++loads_seen_;
-    s->status_seen |= l.status;
-    if (l.status & windloads_LOAD_INVALID_MASK) {
-        ++s->invalid;
-        return;
-    }
-    const double v[13] = {l.lift, l.moment, l.drag,
-                          l.lift_quasi_static, l.lift_self_excited, l.lift_buffeting,
-                          l.moment_quasi_static, l.moment_self_excited, l.moment_buffeting,
-                          l.drag_quasi_static, l.drag_self_excited, l.drag_buffeting,
-                          l.effective_angle};
-    s->loads.add(l.time, l.step, v);
-    // The span's forced motion of this step, as the time master sent it (see MotionSource).
-    double m[4];
-    if (motion_source_ == MotionSource::span && l.section_id != reference_section_ && model_(l.section_id, l.time, m)) {
-        s->motion.add(l.time, l.step, m);
-    }
-    s->last_step = std::max<long long>(s->last_step, l.step);
-    if (first_step_ < 0 || l.step < first_step_) first_step_ = l.step;
-    last_step_ = std::max<long long>(last_step_, l.step);
-}
-
-void MonitorState::motion(const windloads_Motion& m) {
-    if (m.section_id == reference_section_) {
-        iterations_.motion(m.step, m.iteration);
-        if (motion_source_ != MotionSource::topic) {
-            const double got[4] = {m.h, m.alpha, m.hdot, m.alphadot};
-            double want[4];
-            bool finite = std::isfinite(m.time);
-            for (double v : got) finite = finite && std::isfinite(v);
-            if (m.iteration != windloads_MOTION_EXPLICIT || !model_) {
-                motion_source_ = MotionSource::topic;  // a solver's trials and commits, or no model
-            } else if (finite) {  // (a non-finite sample is a fault, not another motion)
-                bool same = model_(m.section_id, m.time, want);
-                for (int i = 0; i < 4 && same; ++i) same = std::abs(got[i] - want[i]) <= 1e-12 * std::max(1.0, std::abs(want[i]));
-                motion_source_ = same ? MotionSource::span : MotionSource::topic;
-            }
-        }
-    }
-    Section* s = section(m.section_id);
-    if (!s) return;
-    // While the other sections' motion is computed, their samples (a plain writer's) would be
-    // the same points twice.
-    if (m.section_id != reference_section_ && motion_source_ != MotionSource::topic) return;
-    ++s->motions_seen;
-    // A trial's motion is the step's once the step is committed (a commit carries no motion).
-    if (m.iteration > 0) {
-        s->trial = m;
-        return;
-    }
-    if (m.iteration == windloads_MOTION_ROLLBACK) {
-        s->trial.reset();
-        return;
-    }
-    const windloads_Motion* committed = &m;
-    if (m.iteration == windloads_MOTION_COMMIT) {
-        if (!s->trial || s->trial->step != m.step) return;
-        committed = &*s->trial;
-    }
-    const double v[4] = {committed->h, committed->alpha, committed->hdot, committed->alphadot};
-    s->motion.add(committed->time, committed->step, v);
-    if (m.iteration == windloads_MOTION_COMMIT) s->trial.reset();
-}
-
-void MonitorState::gust(const windloads_Gust& g) {
-    Section* s = section(g.section_id);
-    if (!s) return;
-    ++s->gusts_seen;
-    const double v[2] = {g.u, g.w};
-    s->gust.add(g.time, 0, v);
+    ++s->summaries;
+    // A restarted section process counts from 1 again.
+    if (s->newest && p.serial > s->newest->serial + 1) s->summaries_lost += p.serial - s->newest->serial - 1;
+    s->newest = p;
+    if (p.samples <= 0) return;
+    s->points.push_back(p);
+    loads_seen_ += p.samples;
+    const long long first = p.step - p.samples + 1;  // the point stands for consecutive committed steps
+    if (first_step_ < 0 || first < first_step_) first_step_ = first;
+    last_step_ = std::max<long long>(last_step_, p.step);
 }
 
 void MonitorState::heartbeat(const windloads_Heartbeat& b, double now) { nodes_.heard(b, now); }
@@ -285,45 +212,57 @@ void MonitorState::write_timing(JsonWriter& j, double now) const {
 }
 
 void MonitorState::write_iterations(JsonWriter& j) const {
-    const auto& it = iterations_;
+    const Section* ref = nullptr;
+    for (const auto& s : sections_) {
+        if (s.layout.id == reference_section_) ref = &s;
+    }
+    windloads_SectionSummary it{};
+    it.last_step = -1;
+    if (ref && ref->newest) it = *ref->newest;
     j.begin_object();
     j.key("section").integer(reference_section_);
-    j.key("steps").integer(it.steps());
-    j.key("last_step").integer(it.last_step());
-    j.key("last_iterations").integer(it.last_iterations());
-    j.key("mean_iterations").number(it.mean_iterations());
-    j.key("max_iterations").integer(it.max_iterations());
-    j.key("trials").integer(it.trials());
-    j.key("rollbacks").integer(it.rollbacks());
+    j.key("steps").integer(it.steps);
+    j.key("last_step").integer(it.last_step);
+    j.key("last_iterations").integer(it.last_iterations);
+    j.key("mean_iterations").number(it.steps > 0 ? static_cast<double>(it.iterations) / static_cast<double>(it.steps) : 0.0);
+    j.key("max_iterations").integer(it.max_iterations);
+    j.key("trials").integer(it.trials);
+    j.key("rollbacks").integer(it.rollbacks);
     j.key("counts").begin_array();
-    for (long long c : it.counts()) j.integer(c);
+    for (long long c : it.iteration_counts) j.integer(c);
     j.end_array();
     j.end_object();
 }
 
-// Flushes every section's `decimator` into the array `key`: a point for each section that had samples.
-void MonitorState::write_points(JsonWriter& j, const char* key, Decimator Section::*decimator) {
+// Every section's points since the previous frame into the array `key`, as load, motion or gust points.
+void MonitorState::write_points(JsonWriter& j, const char* key, PointKind kind) {
     j.key(key).begin_array();
-    for (auto& s : sections_) {
-        if (auto p = (s.*decimator).flush()) write_point(j, s.layout.id, *p);
+    for (const auto& s : sections_) {
+        for (const auto& p : s.points) {
+            if (kind == PointKind::load) write_point(j, p, p.load, p.load_min, p.load_max);
+            if (kind == PointKind::motion) write_point(j, p, p.motion, p.motion_min, p.motion_max);
+            if (kind == PointKind::gust) write_point(j, p, p.gust, p.gust_min, p.gust_max);
+        }
     }
     j.end_array();
 }
 
 void MonitorState::write_status(JsonWriter& j, double now) {
     j.key("last_step").integer(last_step_);
-    j.key("motion_source").string(motion_source_name(motion_source_));
     j.key("sections").begin_array();
     for (const auto& s : sections_) {
+        // The section process's own counters (its newest summary's), and what came of them here.
+        const windloads_SectionSummary n = s.newest.value_or(windloads_SectionSummary{});
         j.begin_object();
         j.key("id").integer(s.layout.id);
-        j.key("loads").integer(s.loads_seen);
-        j.key("invalid").integer(s.invalid);
-        j.key("trials").integer(s.trials);
-        j.key("motions").integer(s.motions_seen);
-        j.key("gusts").integer(s.gusts_seen);
-        j.key("last_step").integer(s.last_step);
-        j.key("status_seen").integer(s.status_seen);
+        j.key("loads").integer(n.loads);
+        j.key("invalid").integer(n.invalid);
+        j.key("trials").integer(n.trials);
+        j.key("rollbacks").integer(n.rollbacks);
+        j.key("last_step").integer(s.newest ? n.last_step : -1);
+        j.key("status_seen").integer(n.status_seen);
+        j.key("summaries").integer(s.summaries);
+        j.key("summaries_lost").integer(s.summaries_lost);
         j.end_object();
     }
     j.end_array();
@@ -339,9 +278,10 @@ std::string MonitorState::frame(double now) {
     JsonWriter j;
     j.begin_object();
     j.key("frame").integer(++frames_);
-    write_points(j, "loads", &Section::loads);
-    write_points(j, "motion", &Section::motion);
-    write_points(j, "gust", &Section::gust);
+    write_points(j, "loads", PointKind::load);
+    write_points(j, "motion", PointKind::motion);
+    if (layout_.gust) write_points(j, "gust", PointKind::gust);
+    for (auto& s : sections_) s.points.clear();
     if (frames_ == 1 || frames_ % nodes_every_ == 0) {
         j.key("steps_per_s").number(steps_per_second(now));
         write_status(j, now);

@@ -20,7 +20,7 @@
 #include "monitor/http_routes.hpp"
 #include "monitor/listen_address.hpp"
 #include "monitor/monitor_state.hpp"
-#include "dds/batch.hpp"
+#include "dds/topics.hpp"
 #include "nodes/node_support.hpp"
 #include "windloads/config/search_path.hpp"
 
@@ -30,13 +30,14 @@ namespace {
 
 const char* kUsage = R"(Usage: windloads-monitor --span NAME|FILE [--listen 127.0.0.1:8080] [options]
 
-A live view of a running span in the browser: open the URL it prints. It reads the span's Load,
-Motion, Gust, Heartbeat and Timing topics, and LoadBatch and MotionBatch (the sections of a
-process that hosts several, --sections-per-process: each sample in a batch is shown as if it had
-come alone), and writes nothing (no heartbeat either): it may join a
-running span at any time and leave it, and the span does not notice. Its readers are best effort:
-no writer ever waits for the monitor, and a monitor that stalls or dies costs the span nothing
-but the sends to it.
+A live view of a running span in the browser: open the URL it prints. It reads the sections'
+SectionSummary topic (each section node sends one about 30 times a second, whatever the step
+rate: its newest committed load, motion and gust, their range since the one before, and its
+counters), the Heartbeat and the Timing topics, and writes nothing (no heartbeat either): it may
+join a running span at any time and leave it, and the span does not notice. It reads no Load
+and no Motion: a reader of those costs every section (and the time master) one more send per
+step, on a lock-step loop's critical path. Its readers are best effort: no writer ever waits for
+the monitor, and a monitor that stalls or dies costs the span nothing.
 
 The page (one page, every file served by the monitor itself, no other network):
   - per section, scrolling time series of lift, moment and drag (totals with the range between
@@ -49,17 +50,10 @@ The page (one page, every file served by the monitor itself, no other network):
   - real time: the time master's latency histogram and percentiles (lock-step: round trips;
     fixed rate: tick latencies), late loads and missed ticks;
   - the time master's steps and iterations per step (a structural solver's trials and commits).
-The data is decimated to about 30 points a second per plot whatever the step rate: each point
-is the newest sample, with the smallest and largest since the one before.
-
-Motion: the monitor reads the first section's Motion and, while those samples are exactly the
-span's forced motion (windloads-motion's), computes the other sections' from the span config at
-each load's time (the same numbers: reading every section's Motion would cost the time master a
-send per section and step, on its critical path). With another time master (a structural
-solver: trials and commits, or a motion that is not the span's) it reads every section's.
-Batched sections: the MotionBatch of the first section's group only (the group its heartbeat
-names; at first the group of that id, the first section of the first process), every group's
-once it reads every section's Motion.
+The data is decimated at the sections to about 30 points a second per plot whatever the step
+rate: each point is the newest committed step, with the smallest and largest value of the
+ranged channels since the point before. The motion is each section's committed input (a
+structural solver's committed trial), the gust the one its load was computed with.
 
 HTTP: GET / (the page), /stream (Server-Sent Events: the layout, the last --history seconds of
 frames, then each new one), /api/layout and /api/state (JSON). Any other path: 404; a method other
@@ -90,7 +84,7 @@ Exit status: 0 stopped by a signal, 1 DDS or I/O failure, 2 bad option or config
 that does not parse, or an address it cannot listen on (in use, not this machine's).
 )";
 
-constexpr double kFrameRate = 30.0;       // frames per second: what a screen shows
+constexpr double kFrameRate = windloads_SUMMARY_RATE_HZ;  // frames per second: what a screen shows, as the sections summarise
 
 // Why binding failed: the errno of a plain bind of the same address.
 std::string bind_error(const monitor::ListenAddress& a) {
@@ -140,13 +134,6 @@ int run(int argc, char** argv) {
     const auto files = monitor::load_web_files((config::data_directory() / "monitor").string());
 
     monitor::MonitorState state(monitor::layout_of(span, domain), dds::kHeartbeatLeaseSeconds, kFrameRate);
-    state.set_motion_model([&span](int id, double t, double out[4]) {
-        const auto* s = span.section(id);
-        if (!s) return false;
-        const auto m = config::section_motion(span, *s, t);
-        out[0] = m.h, out[1] = m.alpha, out[2] = m.hdot, out[3] = m.alphadot;
-        return true;
-    });
     const std::string layout = state.layout_json();
     monitor::FrameRing ring(static_cast<std::size_t>(history * kFrameRate) + 1);
     std::mutex state_mutex;
@@ -231,45 +218,19 @@ int run(int argc, char** argv) {
                      listen.host.c_str());
     }
 
-    // DDS: best-effort readers of every topic, in every section's partition (and the groups'
-    // for MotionBatch); nothing written.
+    // DDS: best-effort readers of the sections' summaries, the heartbeats and the timing; nothing
+    // written.  No reader of Load or Motion: each of those would cost the span a send per section
+    // and step (see section_summary.hpp).
     dds::Participant participant(static_cast<dds_domainid_t>(domain));
-    const dds::Topic<windloads_Load> load_topic(participant, span.topics.load);
-    const dds::Topic<windloads_Motion> motion_topic(participant, span.topics.motion);
+    const dds::Topic<windloads_SectionSummary> summary_topic(participant, span.topics.summary);
     const dds::Topic<windloads_Heartbeat> heartbeat_topic(participant, span.topics.heartbeat);
     const dds::Topic<windloads_Timing> timing_topic(participant, span.topics.timing);
-    // Room for a frame's samples per section up to ~30 000 steps/s; beyond, the oldest go.
-    constexpr int kDepth = 1024;
-    // Load and LoadBatch (sections sharing a process answer in batches): both into the same path.
-    const dds::Topic<windloads_LoadBatch> load_batch_topic(participant, span.topics.load_batch);
-    const dds::LoadIn loads(participant, load_topic, load_batch_topic, dds::monitor_reader_qos(dds::load_qos(), kDepth));
-    // Motion: the reference section's only, while the time master's motion is the span's forced
-    // motion (see monitor::MotionSource); every section's once it is not.
-    std::optional<dds::Reader<windloads_Motion>> motions;
-    motions.emplace(participant, motion_topic,
-                    dds::monitor_reader_qos(dds::motion_qos(), kDepth, dds::section_partition(state.reference_section())));
-    bool every_motion = false;
-    // The same for the batched sections: the reference section's group's MotionBatch (a group's
-    // id is its first section's: at first the reference section's own, until its heartbeat names
-    // another), every group's once every section's Motion is read.
-    const dds::Topic<windloads_MotionBatch> motion_batch_topic(participant, span.topics.motion_batch);
-    std::optional<dds::Reader<windloads_MotionBatch>> motion_batches;
-    int motion_batch_group = state.reference_section();
-    auto read_motion_batches = [&](const std::string& partition) {
-        motion_batches.reset();
-        motion_batches.emplace(participant, motion_batch_topic, dds::monitor_reader_qos(dds::motion_qos(), kDepth, partition));
-    };
-    read_motion_batches(dds::group_partition(motion_batch_group));
+    // A section sends at most SUMMARY_RATE_HZ a second, the monitor takes as often: room for a
+    // few frames' worth per section when the monitor is late.
+    constexpr int kDepth = 16;
+    const dds::Reader<windloads_SectionSummary> summaries(participant, summary_topic, dds::monitor_reader_qos(dds::summary_qos(), kDepth));
     const dds::Reader<windloads_Heartbeat> beats(participant, heartbeat_topic, dds::monitor_reader_qos(dds::heartbeat_qos(), 1));
     const dds::Reader<windloads_Timing> timings(participant, timing_topic, dds::monitor_reader_qos(dds::timing_qos(), 1));
-    // The Gust topic only when the span's gust comes over DDS (with DDS Security a node creates
-    // only the topics it uses).
-    std::optional<dds::Topic<windloads_Gust>> gust_topic;
-    std::optional<dds::Reader<windloads_Gust>> gusts;
-    if (span.gust_from_dds) {
-        gust_topic.emplace(participant, span.topics.gust);
-        gusts.emplace(participant, *gust_topic, dds::monitor_reader_qos(dds::gust_qos(), kDepth));
-    }
     const dds::GuardCondition shutdown(participant);
     signal.connect(shutdown);
     const dds::WaitSet waitset(participant);
@@ -281,39 +242,22 @@ int run(int argc, char** argv) {
 
     // About 30 times a second: take what came, make a frame.  Between frames the thread sleeps:
     // one wake per frame, however many samples.
-    std::vector<windloads_Load> load_samples;
-    std::vector<windloads_Motion> motion_samples;
-    std::vector<windloads_Gust> gust_samples;
+    std::vector<windloads_SectionSummary> summary_samples;
     std::vector<windloads_Heartbeat> beat_samples;
     std::vector<windloads_Timing> timing_samples;
     const double period = 1.0 / kFrameRate;
     long long frames = 0;
     double next_frame = nodes::now_seconds();
-    // What the readers hold, into the state (Motion before Load: a committed step's motion, then
-    // its load).
+    // What the readers hold, into the state.
     auto take_samples = [&](double now) {
-        load_samples.clear();
-        motion_samples.clear();
-        gust_samples.clear();
+        summary_samples.clear();
         beat_samples.clear();
         timing_samples.clear();
-        motions->take(motion_samples);
-        dds::take_unbatched(*motion_batches, motion_samples);
-        loads.take(load_samples);
-        if (gusts) gusts->take(gust_samples);
+        summaries.take(summary_samples);
         beats.take(beat_samples);
         timings.take(timing_samples);
-        for (const auto& m : motion_samples) state.motion(m);
-        for (const auto& l : load_samples) state.load(l);
-        for (const auto& g : gust_samples) state.gust(g);
-        for (const auto& b : beat_samples) {
-            state.heartbeat(b, now);
-            if (!every_motion && b.node_kind == windloads_NODE_SECTION && b.section_id == state.reference_section() &&
-                b.group_id >= 0 && b.group_id != motion_batch_group) {
-                motion_batch_group = b.group_id;
-                read_motion_batches(dds::group_partition(motion_batch_group));
-            }
-        }
+        for (const auto& p : summary_samples) state.summary(p);
+        for (const auto& b : beat_samples) state.heartbeat(b, now);
         for (const auto& t : timing_samples) state.timing(t, now);
     };
     while (!signal.requested()) {
@@ -322,13 +266,6 @@ int run(int argc, char** argv) {
         if (signal.requested()) break;
         const double now = nodes::now_seconds();
         take_samples(now);
-        if (!every_motion && state.motion_source() == monitor::MotionSource::topic) {
-            every_motion = true;
-            motions.reset();
-            motions.emplace(participant, motion_topic, dds::monitor_reader_qos(dds::motion_qos(), kDepth));
-            read_motion_batches("windloads_group_*");
-            std::fprintf(stderr, "windloads-monitor: the time master's motion is not the span's forced motion: reading every section's Motion\n");
-        }
         ring.publish(state.frame(now));
         for (const auto& c : state.node_changes(now)) {
             std::printf("windloads-monitor: %s", monitor::kind_name(c.kind));

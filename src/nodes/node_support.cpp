@@ -67,6 +67,7 @@ const dds::Topic<windloads_MotionBatch>& NodeContext::motion_batch() {
 }
 const dds::Topic<windloads_LoadBatch>& NodeContext::load_batch() { return created(load_batch_topic, participant, names.load_batch); }
 const dds::Topic<windloads_Timing>& NodeContext::timing() { return created(timing_topic, participant, names.timing); }
+const dds::Topic<windloads_SectionSummary>& NodeContext::summary() { return created(summary_topic, participant, names.summary); }
 
 void MotionSourceWatch::take(const dds::Reader<windloads_Heartbeat>& reader) {
     beats_.clear();

@@ -41,6 +41,7 @@ struct NodeContext {
     const dds::Topic<windloads_MotionBatch>& motion_batch();
     const dds::Topic<windloads_LoadBatch>& load_batch();
     const dds::Topic<windloads_Timing>& timing();
+    const dds::Topic<windloads_SectionSummary>& summary();
 
     config::TopicNames names;
     dds::Participant participant;
@@ -50,6 +51,7 @@ struct NodeContext {
     std::optional<dds::Topic<windloads_MotionBatch>> motion_batch_topic;
     std::optional<dds::Topic<windloads_LoadBatch>> load_batch_topic;
     std::optional<dds::Topic<windloads_Timing>> timing_topic;
+    std::optional<dds::Topic<windloads_SectionSummary>> summary_topic;
     dds::Topic<windloads_Heartbeat> heartbeat;
     dds::Writer<windloads_Heartbeat> heartbeat_writer;
     dds::Reader<windloads_Heartbeat> heartbeat_reader;

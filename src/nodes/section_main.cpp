@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aero/state_codec.hpp"
+#include "monitor/section_summary.hpp"
 #include "nodes/node_support.hpp"
 #include "nodes/section_service.hpp"
 #include "wind/gust_buffer.hpp"
@@ -39,6 +40,11 @@ initial_history: a structure released from a displacement), rejected once a step
 Checkpoints: with --checkpoint FILE the committed state is written (atomically) every
 --checkpoint-every committed steps (default 1), before that step's load goes out, and on
 SIGTERM; --resume restarts from FILE when it exists.
+
+A live view (windloads-monitor): about 30 times a second, while it has news, each section sends
+a SectionSummary: its newest committed load, motion and gust, their range since the previous
+one, and its counters (best effort: nothing waits for a monitor, and a monitor costs the loop
+no send per step).
 
 Faults: a sample with a non-finite value gets a Load flagged invalid and does not advance the
 state; a duplicate or out-of-order step is rejected and counted (the last step sent again is
@@ -73,10 +79,15 @@ Exit status: 0 done, 1 DDS or I/O failure, 2 bad option or config or checkpoint.
 // checkpoint, its buffered gust, its Motion reader and the motions waiting for their gust.
 struct HostedSection {
     HostedSection(const config::SpanConfig& span, const config::SectionConfig& c, std::string checkpoint)
-        : config(c), model(config::section_parameters(span, c)), service(model, c.influence_length), checkpoint_file(std::move(checkpoint)) {}
+        : config(c),
+          model(config::section_parameters(span, c)),
+          service(model, c.influence_length),
+          summary(c.id),
+          checkpoint_file(std::move(checkpoint)) {}
     const config::SectionConfig& config;
     const aero::SectionModel model;
     nodes::SectionService service;
+    monitor::SectionSummaryBuilder summary;  // what a monitor is told, SUMMARY_RATE_HZ a second
     std::string checkpoint_file;
     long long checkpointed = -1;
     wind::GustBuffer gusts;
@@ -177,6 +188,15 @@ int run(int argc, char** argv) {
         batch_out = std::make_unique<dds::BatchWriter<windloads_LoadBatch>>(node.participant, node.load_batch(), group,
                                                                             dds::load_writer_qos());
     }
+    // One summary writer for the process (keyed by section), best effort: never waited for.
+    const dds::Writer<windloads_SectionSummary> summary_writer(node.participant, node.summary(), dds::summary_qos());
+    monitor::SummaryClock summary_clock;
+    auto send_summaries = [&](double now, bool last) {
+        if (!last && !summary_clock.due(now)) return;
+        for (auto& h : hosted) {
+            if (h->summary.has_news()) summary_writer.write(h->summary.take());
+        }
+    };
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
     std::unique_ptr<dds::ReadCondition> gust_ready;
     if (span.gust_from_dds) {
@@ -238,11 +258,13 @@ int run(int argc, char** argv) {
                     return;
                 }
             }
-            if (const auto load = h.service.handle(m, u, w, extra)) {
+            const auto load = h.service.handle(m, u, w, extra);
+            if (load) {
                 save(h, false);  // the committed state is on disk before its load goes out
                 if (h.pending.front().batched) batch_out->add(*load);
                 else h.load_writer->write(*load);
             }
+            h.summary.handled(m, u, w, load ? &*load : nullptr);
             h.pending.pop_front();
             h.front_since = nodes::now_seconds();
         }
@@ -267,6 +289,8 @@ int run(int argc, char** argv) {
         double wait_s = 0.25;
         for (const auto& h : hosted) {
             if (!h->pending.empty() && span.gust_timeout) wait_s = std::clamp(h->front_since + *span.gust_timeout - now, 0.001, wait_s);
+            // News not yet told: woken when the next summary may go (a paused span's last point too).
+            if (h->summary.has_news()) wait_s = std::clamp(summary_clock.until_next(now), 0.001, wait_s);
         }
         waitset.wait(static_cast<dds_duration_t>(wait_s * 1e9));
         drain_gusts();
@@ -303,9 +327,11 @@ int run(int argc, char** argv) {
             handle_pending(h);
         }
         if (batch_out) batch_out->flush();  // one LoadBatch for what this wakeup answered
+        send_summaries(nodes::now_seconds(), false);
         source.take(hb_reader);
         if (source.done(all_done())) break;
     }
+    send_summaries(nodes::now_seconds(), true);  // the last steps' point
     for (auto& h : hosted) {
         save(*h, true);
         auto& hb = h->service.counters();

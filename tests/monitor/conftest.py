@@ -89,6 +89,35 @@ def state(url):
     return json.loads(body)
 
 
+def frames(url, until, timeout=60):
+    """Reads /stream (Server-Sent Events) and gives each frame (after the layout) to until(frame)
+    until it returns True; False if the stream ends or `timeout` seconds pass first."""
+    import http.client
+    import time
+    host, port = re.match(r"http://([^:/]+):(\d+)/", url).groups()
+    conn = http.client.HTTPConnection(host, int(port), timeout=timeout)
+    try:
+        conn.request("GET", "/stream", headers={"Accept": "text/event-stream"})
+        r = conn.getresponse()
+        end = time.monotonic() + timeout
+        event = None
+        while time.monotonic() < end:
+            line = r.readline()
+            if not line:
+                return False
+            line = line.decode().rstrip("\n")
+            if line.startswith("event: "):
+                event = line[7:]
+            elif line.startswith("data: "):
+                if event is None and until(json.loads(line[6:])):
+                    return True
+            elif line == "":
+                event = None
+        return False
+    finally:
+        conn.close()
+
+
 def node(state_json, kind, id=-1):
     for n in state_json["nodes"]:
         if n["kind"] == kind and n["id"] == id:

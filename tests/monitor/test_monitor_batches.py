@@ -1,10 +1,13 @@
 """The monitor and batched sections: the three sections in one windloads-section process (so the
 motion node sends them one MotionBatch per step and they answer in one LoadBatch, no per-section
-Motion or Load at all); the monitor shows every section's loads and the first section's motion,
-and still takes the motion for the span's forced motion.  Domain 93.
+Motion or Load at all); the monitor shows every section's loads and its own motion, from the
+summaries each section sends.  Domain 93.
 """
 
-from conftest import BIN, LOOPBACK, eventually, node, start_monitor, state, write_span
+import json
+import urllib.request
+
+from conftest import BIN, LOOPBACK, eventually, frames, node, start_monitor, state, write_span
 
 DOMAIN = 93
 
@@ -22,14 +25,30 @@ def test_batched_sections_are_shown_like_plain_ones(processes, tmp_path):
 
     def every_section_seen():
         s = state(url)
-        return all(section_status(s, i)["loads"] > 200 for i in (1, 2, 3)) and section_status(s, 1)["motions"] > 200
+        return all(section_status(s, i)["loads"] > 200 for i in (1, 2, 3))
 
     assert eventually(every_section_seen, 120), (state(url), motion.log(), sections.log(), monitor.log())
     s = state(url)
-    # Served in batches (their heartbeats name the process's group), and the motion taken from
-    # the batches is the span's forced motion: the other sections' is computed, not read.
-    assert s["motion_source"] == "span", s
     for i in (1, 2, 3):
         assert node(s, "section", i)["status"] == "alive", s
         assert section_status(s, i)["invalid"] == 0, s
-    assert "every section's Motion" not in monitor.log()
+        assert section_status(s, i)["summaries"] > 0, s
+    # Each section's own motion (write_span: 1 and 2 pitch, 3 heaves by 0.5 m), not one copied
+    # to the others: the range of h and alpha in the points of each section.
+    seen = {i: {"h": 0.0, "alpha": 0.0, "points": 0} for i in (1, 2, 3)}
+    with urllib.request.urlopen(url + "api/layout", timeout=30) as r:
+        columns = json.loads(r.read())["motion_columns"]
+    h_max, a_max = columns.index("h_max"), columns.index("alpha_max")
+
+    def enough(frame):
+        for p in frame.get("motion", []):
+            if p[0] in seen:
+                seen[p[0]]["h"] = max(seen[p[0]]["h"], abs(p[h_max]))
+                seen[p[0]]["alpha"] = max(seen[p[0]]["alpha"], abs(p[a_max]))
+                seen[p[0]]["points"] += 1
+        return all(v["points"] >= 60 for v in seen.values())
+
+    assert frames(url, enough, 60), seen
+    assert seen[3]["h"] > 0.1 and seen[3]["alpha"] < 1e-9, seen
+    for i in (1, 2):
+        assert seen[i]["h"] < 1e-9 and seen[i]["alpha"] > 0.005, seen

@@ -1,5 +1,6 @@
-// The monitor without DDS and without HTTP: decimation, the node table and its lease, the
-// iterations per step, the frame ring, the JSON the page gets, the request routes, --listen.
+// The monitor without DDS and without HTTP: decimation, a section's summaries and their clock,
+// the node table and its lease, the iterations per step, the frame ring, the JSON the page gets,
+// the request routes, --listen.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "monitor/listen_address.hpp"
 #include "monitor/monitor_state.hpp"
 #include "monitor/node_table.hpp"
+#include "monitor/section_summary.hpp"
 
 using namespace windloads::monitor;
 using nlohmann::json;
@@ -114,21 +116,60 @@ TEST(MonitorDecimator, OnePointPerFlushWithTheLastValuesAndTheRangeBetween) {
     EXPECT_DOUBLE_EQ(q->max[0], 5.0);
 }
 
-TEST(MonitorState, AFrameHoldsOnePointPerSectionWhateverTheStepRate) {
-    MonitorState state(three_sections(), 3.0, 30.0);
-    const json layout = json::parse(state.layout_json());
-    EXPECT_EQ(layout.at("sections").size(), 3u);
-    EXPECT_EQ(layout.at("sections")[1].at("y"), 60.0);
-    const auto lift = column(layout, "load_columns", "lift");
-    const auto lift_min = column(layout, "load_columns", "lift_min");
-    const auto lift_max = column(layout, "load_columns", "lift_max");
-    const auto samples = column(layout, "load_columns", "samples");
-    const auto step = column(layout, "load_columns", "step");
-    // 20 000 steps between two frames (a fast lock-step span), then 1 step (a slow one).
-    for (long long n = 0; n < 20000; ++n) {
-        for (int id = 1; id <= 3; ++id) state.load(load(id, n, 1000.0 * id * std::sin(0.001 * static_cast<double>(n))));
+namespace {
+windloads_Motion motion(int section, long long step, int iteration = 0, double h = 0.0, double alpha = 0.0) {
+    windloads_Motion m{};
+    m.section_id = section;
+    m.step = step;
+    m.iteration = iteration;
+    m.time = 0.01 * static_cast<double>(step);
+    m.h = h;
+    m.alpha = alpha;
+    return m;
+}
+
+// Three sections' builders (what each section node keeps) and the monitor's state: the path of
+// a sample from the section that handled it to the page, without DDS.
+struct Span3 {
+    explicit Span3(bool gust = false) : state(three_sections(gust), 3.0, 30.0) {}
+    MonitorState state;
+    SectionSummaryBuilder builders[3] = {SectionSummaryBuilder(1), SectionSummaryBuilder(2), SectionSummaryBuilder(3)};
+    json layout = json::parse(state.layout_json());
+    // A motion section `id` handled, with the gust and the load it answered (the load's
+    // iteration is the motion's).
+    void handled(const windloads_Motion& m, double u, double w, windloads_Load l) {
+        l.iteration = m.iteration;
+        builders[m.section_id - 1].handled(m, u, w, &l);
     }
-    json f = json::parse(state.frame(1.0));
+    void explicit_step(int id, long long step, double lift, double h = 0.0) {
+        handled(motion(id, step, 0, h), 0.0, 0.0, load(id, step, lift));
+    }
+    // Each section with news sends its summary (the section node's SummaryClock was due).
+    void send() {
+        for (auto& b : builders) {
+            if (b.has_news()) state.summary(b.take());
+        }
+    }
+    std::size_t col(const std::string& list, const std::string& name) const { return column(layout, list, name); }
+};
+}  // namespace
+
+TEST(MonitorState, AFrameHoldsOnePointPerSectionWhateverTheStepRate) {
+    Span3 span;
+    EXPECT_EQ(span.layout.at("sections").size(), 3u);
+    EXPECT_EQ(span.layout.at("sections")[1].at("y"), 60.0);
+    const auto lift = span.col("load_columns", "lift");
+    const auto lift_min = span.col("load_columns", "lift_min");
+    const auto lift_max = span.col("load_columns", "lift_max");
+    const auto drag = span.col("load_columns", "drag");
+    const auto samples = span.col("load_columns", "samples");
+    const auto step = span.col("load_columns", "step");
+    // 20 000 steps between two summaries (a fast lock-step span), then 1 step (a slow one).
+    for (long long n = 0; n < 20000; ++n) {
+        for (int id = 1; id <= 3; ++id) span.explicit_step(id, n, 1000.0 * id * std::sin(0.001 * static_cast<double>(n)));
+    }
+    span.send();
+    json f = json::parse(span.state.frame(1.0));
     ASSERT_EQ(f.at("loads").size(), 3u);
     for (const auto& p : f.at("loads")) {
         const int id = p[0];
@@ -138,58 +179,81 @@ TEST(MonitorState, AFrameHoldsOnePointPerSectionWhateverTheStepRate) {
         EXPECT_NEAR(p[lift].get<double>(), newest, 5e-6 * std::abs(newest));  // 6 significant digits
         EXPECT_NEAR(p[lift_max].get<double>(), 1000.0 * id, 1e-2 * id);
         EXPECT_NEAR(p[lift_min].get<double>(), -1000.0 * id, 1e-2 * id);
+        EXPECT_EQ(p[drag], 100.0);
     }
-    state.load(load(2, 20000, 1.0));
-    f = json::parse(state.frame(1.04));
+    EXPECT_EQ(span.state.loads_seen(), 60000);
+    EXPECT_EQ(span.state.steps_seen(), 20000);
+    span.explicit_step(2, 20000, 1.0);
+    span.send();
+    f = json::parse(span.state.frame(1.04));
     ASSERT_EQ(f.at("loads").size(), 1u) << "only the section that had a load";
     EXPECT_EQ(f.at("loads")[0][0], 2);
     EXPECT_EQ(f.at("loads")[0][samples], 1);
-    f = json::parse(state.frame(1.08));
+    EXPECT_EQ(f.at("motion").size(), 1u) << "its motion beside it";
+    f = json::parse(span.state.frame(1.08));
     EXPECT_TRUE(f.at("loads").empty());
+    EXPECT_FALSE(f.contains("gust")) << "no gust over DDS in this span";
+}
+
+TEST(MonitorState, TwoSummariesBetweenTwoFramesAreTwoPoints) {
+    Span3 span;
+    const auto samples = span.col("load_columns", "samples");
+    span.explicit_step(1, 0, 1.0);
+    span.send();
+    span.explicit_step(1, 1, 2.0);
+    span.explicit_step(1, 2, 3.0);
+    span.send();
+    const json f = json::parse(span.state.frame(0.0));
+    ASSERT_EQ(f.at("loads").size(), 2u) << "the section's clock and the monitor's are not in step";
+    EXPECT_EQ(f.at("loads")[0][samples], 1);
+    EXPECT_EQ(f.at("loads")[1][samples], 2);
 }
 
 TEST(MonitorState, TrialsAndInvalidLoadsAreNotPlottedButCounted) {
-    MonitorState state(three_sections(), 3.0, 30.0);
-    const json layout = json::parse(state.layout_json());
-    const auto lift = column(layout, "load_columns", "lift");
-    state.load(load(1, 0, 10.0, 1));   // a trial
-    state.load(load(1, 0, 20.0, -1));  // the commit: the step's load
-    state.load(load(1, 1, std::nan(""), 0, windloads_LOAD_NON_FINITE_INPUT));
-    state.load(load(1, 2, 30.0, -2));  // a rollback's acknowledgement
-    state.load(load(9, 0, 1.0));       // not a section of the span
-    const json f = json::parse(state.frame(0.0));  // the first frame has the counts
+    Span3 span;
+    const auto lift = span.col("load_columns", "lift");
+    span.handled(motion(1, 0, 1), 0.0, 0.0, load(1, 0, 10.0));   // a trial
+    span.handled(motion(1, 0, -1), 0.0, 0.0, load(1, 0, 20.0));  // the commit: the step's load
+    span.handled(motion(1, 1), 0.0, 0.0, load(1, 1, std::nan(""), 0, windloads_LOAD_NON_FINITE_INPUT));
+    span.handled(motion(1, 1), 0.0, 0.0, load(1, 1, 25.0));        // the corrected sample
+    span.handled(motion(1, 1), 0.0, 0.0, load(1, 1, 25.0));        // answered again (a restarted source)
+    span.handled(motion(1, 0, -2), 0.0, 0.0, load(1, 0, 0.0));     // a rollback to step 0 ...
+    span.handled(motion(1, 1), 0.0, 0.0, load(1, 1, 30.0));        // ... and step 1 again
+    span.builders[0].handled(motion(1, 1), 0.0, 0.0, nullptr);       // a duplicate the section did not answer
+    span.send();
+    windloads_SectionSummary unknown{};
+    unknown.section_id = 9;  // not a section of the span: ignored
+    unknown.samples = 5;
+    span.state.summary(unknown);
+    const json f = json::parse(span.state.frame(0.0));  // the first frame has the counts
     ASSERT_EQ(f.at("loads").size(), 1u);
-    EXPECT_EQ(f.at("loads")[0][lift], 20.0);
+    EXPECT_EQ(f.at("loads")[0][lift], 30.0) << "the newest committed step's load";
+    EXPECT_EQ(f.at("loads")[0][span.col("load_columns", "samples")], 3) << "steps 0, 1, and 1 after the rollback";
     const json& counts = f.at("sections")[0];
     EXPECT_EQ(counts.at("id"), 1);
-    EXPECT_EQ(counts.at("loads"), 2) << "committed loads";
+    EXPECT_EQ(counts.at("loads"), 4) << "step loads: the commit, the invalid one, step 1 twice (rolled back between)";
     EXPECT_EQ(counts.at("invalid"), 1);
     EXPECT_EQ(counts.at("trials"), 1);
+    EXPECT_EQ(counts.at("rollbacks"), 1);
+    EXPECT_EQ(counts.at("last_step"), 1);
     EXPECT_EQ(counts.at("status_seen"), windloads_LOAD_NON_FINITE_INPUT);
-    EXPECT_EQ(json::parse(state.state_json(0.0)).at("sections")[0], counts) << "/api/state: the same counts";
+    EXPECT_EQ(json::parse(span.state.state_json(0.0)).at("sections")[0], counts) << "/api/state: the same counts";
 }
 
 TEST(MonitorState, TheGustAtEachSectionIsPlottedWithItsRange) {
-    MonitorState state(three_sections(true), 3.0, 30.0);
-    const json layout = json::parse(state.layout_json());
-    EXPECT_EQ(layout.at("gust"), true);
-    const auto time = column(layout, "gust_columns", "time");
-    const auto w = column(layout, "gust_columns", "w");
-    const auto w_min = column(layout, "gust_columns", "w_min");
-    const auto w_max = column(layout, "gust_columns", "w_max");
-    const auto samples = column(layout, "gust_columns", "samples");
-    for (int k = 0; k < 50; ++k) {  // the generator runs ahead: many samples between two frames
-        windloads_Gust g{};
-        g.section_id = 3;
-        g.time = 0.01 * k;
-        g.u = 1.0;
-        g.w = k == 20 ? -4.0 : 0.1 * k;
-        state.gust(g);
+    Span3 span(true);
+    EXPECT_EQ(span.layout.at("gust"), true);
+    const auto time = span.col("gust_columns", "time");
+    const auto w = span.col("gust_columns", "w");
+    const auto w_min = span.col("gust_columns", "w_min");
+    const auto w_max = span.col("gust_columns", "w_max");
+    const auto u_max = span.col("gust_columns", "u_max");
+    const auto samples = span.col("gust_columns", "samples");
+    for (int k = 0; k < 50; ++k) {  // many steps between two summaries
+        span.handled(motion(3, k), 1.0, k == 20 ? -4.0 : 0.1 * k, load(3, k, 1.0));
     }
-    windloads_Gust unknown{};
-    unknown.section_id = 9;  // not a section of the span: ignored
-    state.gust(unknown);
-    const json f = json::parse(state.frame(0.0));
+    span.send();
+    const json f = json::parse(span.state.frame(0.0));
     ASSERT_EQ(f.at("gust").size(), 1u);
     const json& p = f.at("gust")[0];
     EXPECT_EQ(p[0], 3);
@@ -198,103 +262,55 @@ TEST(MonitorState, TheGustAtEachSectionIsPlottedWithItsRange) {
     EXPECT_DOUBLE_EQ(p[w].get<double>(), 4.9);
     EXPECT_DOUBLE_EQ(p[w_min].get<double>(), -4.0) << "the dip between two points is kept";
     EXPECT_DOUBLE_EQ(p[w_max].get<double>(), 4.9);
-    EXPECT_EQ(f.at("sections")[2].at("gusts"), 50);
+    EXPECT_DOUBLE_EQ(p[u_max].get<double>(), 1.0);
 }
 
-TEST(MonitorState, ACommittedStepPlotsItsLastTrialsMotion) {
-    MonitorState state(three_sections(), 3.0, 30.0);
-    const json layout = json::parse(state.layout_json());
-    const auto h = column(layout, "motion_columns", "h");
-    const auto samples = column(layout, "motion_columns", "samples");
-    windloads_Motion m{};
-    m.section_id = 1;
-    m.step = 4;
-    m.iteration = 1;
-    m.h = 0.1;
-    state.motion(m);
-    m.iteration = 2;
-    m.h = 0.2;
-    state.motion(m);
-    json f = json::parse(state.frame(0.0));
+TEST(MonitorState, ACommittedStepPlotsItsLastTrialsMotionAndGust) {
+    Span3 span(true);
+    const auto h = span.col("motion_columns", "h");
+    const auto samples = span.col("motion_columns", "samples");
+    const auto u = span.col("gust_columns", "u");
+    span.handled(motion(1, 4, 1, 0.1), 5.0, 0.0, load(1, 4, 1.0));
+    span.handled(motion(1, 4, 2, 0.2), 6.0, 0.0, load(1, 4, 2.0));
+    span.send();
+    json f = json::parse(span.state.frame(0.0));
     EXPECT_TRUE(f.at("motion").empty()) << "a trial is not yet the step's motion";
-    m.iteration = -1;
-    m.h = 0.0;  // a commit carries no motion
-    state.motion(m);
-    f = json::parse(state.frame(0.1));
+    span.handled(motion(1, 4, -1, 0.0), 0.0, 0.0, load(1, 4, 2.0));  // a commit carries no motion and no gust
+    span.send();
+    f = json::parse(span.state.frame(0.1));
     ASSERT_EQ(f.at("motion").size(), 1u);
     EXPECT_EQ(f.at("motion")[0][h], 0.2);
     EXPECT_EQ(f.at("motion")[0][samples], 1);
+    EXPECT_EQ(f.at("gust")[0][u], 6.0) << "the gust the committed load was computed with";
 }
 
-namespace {
-// A forced motion of the kind the span config gives: alpha = 0.01 sin(t + id).
-bool model(int id, double t, double out[4]) {
-    if (id < 1 || id > 3) return false;
-    out[0] = 0.0, out[1] = 0.01 * std::sin(t + id), out[2] = 0.0, out[3] = 0.01 * std::cos(t + id);
-    return true;
-}
-windloads_Motion forced(int id, long long step, int iteration = 0) {
-    windloads_Motion m{};
-    m.section_id = id;
-    m.step = step;
-    m.iteration = iteration;
-    m.time = 0.01 * static_cast<double>(step);
-    double v[4];
-    model(id, m.time, v);
-    m.h = v[0], m.alpha = v[1], m.hdot = v[2], m.alphadot = v[3];
-    return m;
-}
-}  // namespace
-
-TEST(MonitorState, TheSpansForcedMotionIsComputedWhileTheReferenceSectionsSamplesMatchIt) {
-    MonitorState state(three_sections(), 3.0, 30.0);
-    state.set_motion_model(model);
-    const json layout = json::parse(state.layout_json());
-    const auto alpha = column(layout, "motion_columns", "alpha");
-    const auto samples = column(layout, "motion_columns", "samples");
-    EXPECT_EQ(state.reference_section(), 1);
-    EXPECT_EQ(state.motion_source(), MotionSource::unknown);
-    auto nan_sample = forced(1, 0);
-    nan_sample.alpha = std::nan("");
-    state.motion(nan_sample);  // a fault sample says nothing about whose motion it is
-    EXPECT_EQ(state.motion_source(), MotionSource::unknown);
-    for (long long n = 0; n < 10; ++n) {
-        state.motion(forced(1, n));
-        for (int id = 1; id <= 3; ++id) state.load(load(id, n, 1.0));
+TEST(MonitorState, ALostSummaryLosesAPointNotACount) {
+    Span3 span;
+    for (long long n = 0; n < 30; ++n) {
+        span.explicit_step(2, n, 1.0);
+        if (n % 10 == 9) {
+            const auto s = span.builders[1].take();
+            if (n != 19) span.state.summary(s);  // the second never arrives (best effort)
+        }
     }
-    EXPECT_EQ(state.motion_source(), MotionSource::span);
-    state.motion(forced(3, 9));  // another section's sample (a plain writer): not plotted twice
-    json f = json::parse(state.frame(0.0));
-    EXPECT_EQ(f.at("motion_source"), "span");
-    ASSERT_EQ(f.at("motion").size(), 3u) << "every section's motion: the first's read, the others' computed";
-    for (const auto& p : f.at("motion")) {
-        const int id = p[0];
-        EXPECT_EQ(p[samples], id == 1 ? 11 : 10) << id;  // section 1: its NaN sample too
-        EXPECT_NEAR(p[alpha].get<double>(), 0.01 * std::sin(0.09 + id), 1e-8) << id;
-    }
-    // A sample that is not the span's motion: the topic from now on, nothing computed.
-    auto other = forced(1, 10);
-    other.alpha += 1e-6;
-    state.motion(other);
-    EXPECT_EQ(state.motion_source(), MotionSource::topic);
-    state.motion(forced(1, 11));
-    EXPECT_EQ(state.motion_source(), MotionSource::topic) << "for good";
-    for (int id = 1; id <= 3; ++id) state.load(load(id, 10, 1.0));
-    state.motion(forced(2, 10));
-    f = json::parse(state.frame(0.1));
-    ASSERT_EQ(f.at("motion").size(), 2u) << "sections 1 and 2 from their samples, 3 has none";
-    EXPECT_EQ(f.at("motion")[1][0], 2);
-    EXPECT_EQ(f.at("motion")[1][samples], 1);
+    const json f = json::parse(span.state.frame(0.0));
+    EXPECT_EQ(f.at("loads").size(), 2u);
+    const json& counts = f.at("sections")[1];
+    EXPECT_EQ(counts.at("loads"), 30) << "the section's own count";
+    EXPECT_EQ(counts.at("summaries"), 2);
+    EXPECT_EQ(counts.at("summaries_lost"), 1);
 }
 
-TEST(MonitorState, AStructuralSolversTrialsMakeTheMotionTheTopics) {
-    MonitorState state(three_sections(), 3.0, 30.0);
-    state.set_motion_model(model);
-    state.motion(forced(1, 0, 1));
-    EXPECT_EQ(state.motion_source(), MotionSource::topic);
-    MonitorState no_model(three_sections(), 3.0, 30.0);
-    no_model.motion(forced(1, 0));
-    EXPECT_EQ(no_model.motion_source(), MotionSource::topic);
+TEST(MonitorSummaryClock, AtMostTheRateAndNoBurstAfterAPause) {
+    SummaryClock clock(30.0);
+    int due = 0;
+    for (int k = 0; k <= 10000; ++k) due += clock.due(1e-4 * k) ? 1 : 0;  // one second in 0.1 ms steps
+    EXPECT_GE(due, 29);
+    EXPECT_LE(due, 31);
+    EXPECT_TRUE(clock.due(100.0)) << "after a pause";
+    EXPECT_FALSE(clock.due(100.001)) << "one summary, not the missed ones";
+    EXPECT_NEAR(clock.until_next(100.001), 1.0 / 30.0 - 0.001, 1e-12);
+    EXPECT_EQ(clock.until_next(200.0), 0.0);
 }
 
 TEST(MonitorNodeTable, LostAfterTheLeaseAliveWhenItBeatsAgain) {
@@ -403,17 +419,17 @@ TEST(MonitorState, TimingAndIterationsGoToThePage) {
     t.p99 = std::numeric_limits<double>::quiet_NaN();
     t.latency_counts[22] = 4990;
     state.timing(t, 2.0);
-    windloads_Motion m{};
-    m.section_id = 1;
+    // A structural solver's implicit steps, as section 1 handled them: 3, 4, 5 trials each.
+    SectionSummaryBuilder section1(1);
     for (long long step = 0; step < 3; ++step) {
-        m.step = step;
         for (int i = 1; i <= 3 + static_cast<int>(step); ++i) {
-            m.iteration = i;
-            state.motion(m);
+            auto l = load(1, step, 1.0, i);
+            section1.handled(motion(1, step, i), 0.0, 0.0, &l);
         }
-        m.iteration = -1;
-        state.motion(m);
+        auto l = load(1, step, 1.0, -1);
+        section1.handled(motion(1, step, -1), 0.0, 0.0, &l);
     }
+    state.summary(section1.take());
     const json s = json::parse(state.state_json(2.5));
     const json& timing = s.at("timing");
     EXPECT_EQ(timing.at("pacing"), "fixed_rate");
@@ -430,6 +446,7 @@ TEST(MonitorState, TimingAndIterationsGoToThePage) {
     EXPECT_EQ(it.at("max_iterations"), 5);
     EXPECT_DOUBLE_EQ(it.at("mean_iterations").get<double>(), 4.0);
     EXPECT_EQ(it.at("counts"), json::parse("[0,0,1,1,1,0,0,0,0,0]"));
+    EXPECT_EQ(it.at("trials"), 12);
 }
 
 TEST(MonitorIterationStats, ExplicitStepsTrialsCommitsAndRollbacks) {

@@ -256,7 +256,6 @@
       latest.stepsPerS = f.steps_per_s;
       latest.lastStep = f.last_step;
       latest.sections = f.sections;
-      latest.motionSource = f.motion_source;
       renderNodes();  // the DOM at once: cheap, and what a lost node needs
       tablesDirty = true;
     }
@@ -303,6 +302,8 @@
       let text = c.loads + " loads";
       if (c.invalid) text += ", " + c.invalid + " invalid";
       if (c.trials) text += ", " + c.trials + " trials";
+      if (c.rollbacks) text += ", " + c.rollbacks + " rollbacks";
+      if (c.summaries_lost) text += ", " + c.summaries_lost + " points lost";
       if (c.status_seen) text += ", status 0x" + c.status_seen.toString(16);
       if (s.counts.textContent !== text) s.counts.textContent = text;
     }
@@ -354,7 +355,7 @@
       ["iterations, last step", it.last_iterations], ["mean", fmt(it.mean_iterations)], ["max", it.max_iterations],
       ["trials", it.trials], ["rollbacks", it.rollbacks]]);
     drawBars(canvas, it.counts, it.counts.map((_, i) => (i === it.counts.length - 1 ? (i + 1) + "+" : String(i + 1))),
-      "steps by iterations (section " + it.section + "'s motion)");
+      "steps by iterations (section " + it.section + ")");
   }
 
   function drawBars(canvas, values, labels, title, marks) {
@@ -513,13 +514,6 @@
       renderCounts();
       renderTiming();
       renderIterations();
-      const ref = layout && layout.sections.length ? layout.sections[0].id : "–";
-      const source = { span: "Motion: section " + ref + "'s from the Motion topic, the others' the span's forced motion " +
-                             "(computed at each load's time; section " + ref + "'s samples match it exactly).",
-                       topic: "Motion: every section's from the Motion topic (the time master's motion is not the span's forced motion).",
-                       unknown: "Motion: no Motion sample yet." }[latest.motionSource] || "";
-      const el = document.getElementById("motion-source");
-      if (el.textContent !== source) el.textContent = source;
       const sps = latest.stepsPerS;
       document.getElementById("summary").textContent = "step " + (latest.lastStep >= 0 ? latest.lastStep : "–") +
         " · " + (finite(sps) ? Math.round(sps) + " steps/s" : "– steps/s") + " · t = " +

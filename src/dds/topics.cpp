@@ -68,12 +68,10 @@ Qos summary_qos() {
     return q;
 }
 
-Qos monitor_reader_qos(Qos base, int depth, const std::string& partition) {
+Qos monitor_reader_qos(Qos base, int depth) {
     dds_qset_reliability(base.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_durability(base.get(), DDS_DURABILITY_VOLATILE);
     dds_qset_history(base.get(), DDS_HISTORY_KEEP_LAST, depth);
-    const char* names[] = {partition.c_str(), ""};
-    dds_qset_partition(base.get(), 2, names);
     return base;
 }
 

@@ -45,12 +45,11 @@ Qos timing_qos();
 // matters (its counters cover the run so far), a lost one loses a point, and no reader, slow or
 // gone, ever holds anything in the section's writer or throttles it.
 Qos summary_qos();
-// What a monitor reads with (windloads-monitor): best effort, keep-last `depth` per instance, in
-// the default partition and those named (default: every section's).  A best-effort reader is
-// never waited for: no acknowledgement holds a sample in a writer's history, no reliable flow
-// control throttles a writer for it, and a monitor that stalls or dies costs the span nothing but
-// the sends to it.
-Qos monitor_reader_qos(Qos base, int depth, const std::string& partition = "windloads_section_*");
+// What a monitor reads with (windloads-monitor): best effort, keep-last `depth` per instance.  A
+// best-effort reader is never waited for: no acknowledgement holds a sample in a writer's
+// history, no reliable flow control throttles a writer for it, and a monitor that stalls or dies
+// costs the span nothing but the sends to it.
+Qos monitor_reader_qos(Qos base, int depth);
 
 template <>
 struct TopicDescriptor<windloads_Motion> {

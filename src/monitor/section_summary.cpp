@@ -82,7 +82,7 @@ windloads_SectionSummary SectionSummaryBuilder::take() {
         copy_to(out_.load, p->last);
         copy_to(out_.load_min, p->min);
         copy_to(out_.load_max, p->max);
-        const auto pm = motion_.flush();
+        const auto pm = motion_.flush();  // (added with every load: never empty here)
         copy_to(out_.motion, pm->last);
         copy_to(out_.motion_min, pm->min);
         copy_to(out_.motion_max, pm->max);

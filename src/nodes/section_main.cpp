@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -189,12 +190,20 @@ int run(int argc, char** argv) {
                                                                             dds::load_writer_qos());
     }
     // One summary writer for the process (keyed by section), best effort: never waited for.
-    const dds::Writer<windloads_SectionSummary> summary_writer(node.participant, node.summary(), dds::summary_qos());
+    // Where it may not be made (DDS Security material older than the topic) the section serves
+    // its loads without it.
+    std::optional<dds::Writer<windloads_SectionSummary>> summary_writer;
+    try {
+        summary_writer.emplace(node.participant, node.summary(), dds::summary_qos());
+    } catch (const dds::DdsError& e) {
+        std::fprintf(stderr, "windloads-section %s: no SectionSummary writer (%s): a monitor shows nothing of it\n",
+                     args.value("--section").c_str(), e.what());
+    }
     monitor::SummaryClock summary_clock;
     auto send_summaries = [&](double now, bool last) {
-        if (!last && !summary_clock.due(now)) return;
+        if (!summary_writer || (!last && !summary_clock.due(now))) return;
         for (auto& h : hosted) {
-            if (h->summary.has_news()) summary_writer.write(h->summary.take());
+            if (h->summary.has_news()) summary_writer->write(h->summary.take());
         }
     };
     std::unique_ptr<dds::Reader<windloads_Gust>> gust_reader;
@@ -290,7 +299,7 @@ int run(int argc, char** argv) {
         for (const auto& h : hosted) {
             if (!h->pending.empty() && span.gust_timeout) wait_s = std::clamp(h->front_since + *span.gust_timeout - now, 0.001, wait_s);
             // News not yet told: woken when the next summary may go (a paused span's last point too).
-            if (h->summary.has_news()) wait_s = std::clamp(summary_clock.until_next(now), 0.001, wait_s);
+            if (summary_writer && h->summary.has_news()) wait_s = std::clamp(summary_clock.until_next(now), 0.001, wait_s);
         }
         waitset.wait(static_cast<dds_duration_t>(wait_s * 1e9));
         drain_gusts();

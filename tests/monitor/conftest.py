@@ -7,11 +7,13 @@ WINDLOADS_SOURCE_DIR, WINDLOADS_TEST_OUTPUT (where a test leaves what a person l
 browser test's screenshots and console log, every process's log).  DDS domains 90-99.
 """
 
+import http.client
 import json
 import os
 import re
 import socket
 import sys
+import time
 import urllib.request
 from pathlib import Path
 
@@ -92,8 +94,6 @@ def state(url):
 def frames(url, until, timeout=60):
     """Reads /stream (Server-Sent Events) and gives each frame (after the layout) to until(frame)
     until it returns True; False if the stream ends or `timeout` seconds pass first."""
-    import http.client
-    import time
     host, port = re.match(r"http://([^:/]+):(\d+)/", url).groups()
     conn = http.client.HTTPConnection(host, int(port), timeout=timeout)
     try:

@@ -1,10 +1,13 @@
 // DDS Security with real processes: the material from launch_scripts/make_certs.sh, the config
-// config/dds/secure.xml; intruders without the CA, without permission, or without security.
+// config/dds/secure.xml; intruders without the CA, without permission, or without security; a
+// section whose older material lacks the SectionSummary topic.  DDS domains 36, 37.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 #include "process.hpp"
 
@@ -83,5 +86,48 @@ TEST(Security, OnlyAuthenticatedAndPermittedParticipantsChangeLoads) {
     EXPECT_GE(loads_seen, 1) << monitor.log();
     EXPECT_LE(loads_seen, 200) << monitor.log();
     EXPECT_LE(steps_seen, 200) << monitor.log();
+    fs::remove_all(dir);
+}
+
+// Material made before the SectionSummary topic (its section role may not publish it): the section
+// says so once and serves every step; only a monitor would miss it.  The permissions are those of
+// make_certs.sh with the topic taken out of the section's grant, signed again by the same CA.
+TEST(Security, ASectionWithoutPermissionForItsSummariesServesItsLoads) {
+    const fs::path dir = fs::temp_directory_path() / ("windloads_sec_old_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string script = std::string(WINDLOADS_SOURCE_DIR) + "/launch_scripts/make_certs.sh";
+    const std::string certs = (dir / "old").string();
+    ASSERT_TRUE(Process::exited_with(Process({"/bin/bash", script, certs}, (dir / "certs.log").string()).wait(120), 0));
+    const fs::path permissions = dir / "old" / "permissions.xml";
+    std::string xml;
+    {
+        std::ifstream in(permissions);
+        xml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string granted = "<topic>windloads_summary</topic><topic>windloads_heartbeat</topic></topics><partitions><partition>*</partition></partitions></publish>";
+    const auto at = xml.find(granted);
+    ASSERT_NE(at, std::string::npos) << "the section's publish rule names windloads_summary";
+    xml.erase(at, std::string("<topic>windloads_summary</topic>").size());
+    std::ofstream(permissions) << xml;
+    ASSERT_TRUE(Process::exited_with(
+        Process({"/usr/bin/openssl", "smime", "-sign", "-in", permissions.string(), "-text", "-out", (dir / "old" / "permissions.p7s").string(),
+                 "-signer", (dir / "old" / "ca_cert.pem").string(), "-inkey", (dir / "old" / "ca_key.pem").string()},
+                (dir / "sign.log").string())
+            .wait(60),
+        0));
+    const auto span = dir / "span.yaml";
+    std::ofstream(span) << "name: old material\ndds: {domain_id: 37}\ntime_step: 0.01\nsteps: 200\n"
+                        << "motion: {kind: harmonic, dof: alpha, amplitude: 0.01, frequency_hz: 0.3, timeout_s: 60}\nsections:\n"
+                        << "  - {id: 1, y: 0, deck: " << kConfig << "/decks/akashi.yaml, influence_length: 50, mean_wind_speed: 40}\n";
+    const std::string secure = kConfig + "/dds/secure.xml";
+    Process section(as(certs, "section", secure, {kBin + "/windloads-section", "--span", span.string(), "--section", "1"}),
+                    (dir / "section.log").string());
+    Process motion(as(certs, "motion", secure, {kBin + "/windloads-motion", "--span", span.string(), "--quiet"}), (dir / "motion.log").string());
+    ASSERT_TRUE(Process::exited_with(motion.wait(120), 0)) << motion.log() << section.log();
+    ASSERT_TRUE(Process::exited_with(section.wait(60), 0)) << section.log();
+    EXPECT_NE(section.log().find("no SectionSummary writer"), std::string::npos) << section.log();
+    EXPECT_NE(section.log().find("Not Allowed By Security"), std::string::npos) << section.log();
+    EXPECT_NE(section.log().find("windloads-section 1: 200 samples"), std::string::npos) << section.log();
     fs::remove_all(dir);
 }

@@ -23,14 +23,15 @@ def test_batched_sections_are_shown_like_plain_ones(processes, tmp_path):
     sections = processes([BIN / "windloads-section", *common, "--section", "1,2,3"], "sections_1_2_3")
     motion = processes([BIN / "windloads-motion", *common, "--quiet"], "motion")
 
+    # Summaries come 30 times a second, heartbeats once: the node table may list a section as
+    # not heard yet for a second after its first loads are shown.
     def every_section_seen():
         s = state(url)
-        return all(section_status(s, i)["loads"] > 200 for i in (1, 2, 3))
+        return all(section_status(s, i)["loads"] > 200 and node(s, "section", i)["status"] == "alive" for i in (1, 2, 3))
 
     assert eventually(every_section_seen, 120), (state(url), motion.log(), sections.log(), monitor.log())
     s = state(url)
     for i in (1, 2, 3):
-        assert node(s, "section", i)["status"] == "alive", s
         assert section_status(s, i)["invalid"] == 0, s
         assert section_status(s, i)["summaries"] > 0, s
     # Each section's own motion (write_span: 1 and 2 pitch, 3 heaves by 0.5 m), not one copied

@@ -1,5 +1,7 @@
 #include "dds/topics.hpp"
 
+#include <utility>
+
 namespace windloads::dds {
 
 namespace {
@@ -7,6 +9,13 @@ Qos reliable_volatile() {
     Qos q = make_qos();
     dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
     dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+    return q;
+}
+// Best effort, volatile, keep-last `depth`: what nobody waits for (a monitor and its summaries).
+Qos best_effort_volatile(Qos q, int depth) {
+    dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
+    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, depth);
     return q;
 }
 }  // namespace
@@ -60,20 +69,9 @@ Qos timing_qos() {
     return q;
 }
 
-Qos summary_qos() {
-    Qos q = make_qos();
-    dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
-    dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
-    dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-    return q;
-}
+Qos summary_qos() { return best_effort_volatile(make_qos(), 1); }
 
-Qos monitor_reader_qos(Qos base, int depth) {
-    dds_qset_reliability(base.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
-    dds_qset_durability(base.get(), DDS_DURABILITY_VOLATILE);
-    dds_qset_history(base.get(), DDS_HISTORY_KEEP_LAST, depth);
-    return base;
-}
+Qos monitor_reader_qos(Qos base, int depth) { return best_effort_volatile(std::move(base), depth); }
 
 std::string section_partition(int section_id) { return "windloads_section_" + std::to_string(section_id); }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "monitor/section_summary.hpp"
+
 namespace windloads::monitor {
 
 SpanLayout layout_of(const config::SpanConfig& span, int domain) {
@@ -29,16 +31,8 @@ SpanLayout layout_of(const config::SpanConfig& span, int domain) {
 }
 
 namespace {
-// The channels of a summary's points (SUMMARY_*_CHANNELS, idl/windloads.idl), the ranged ones
-// (min and max kept) first.
-const std::vector<std::string> kLoadChannels = {"lift", "moment", "drag",
-                                                "lift_quasi_static", "lift_self_excited", "lift_buffeting",
-                                                "moment_quasi_static", "moment_self_excited", "moment_buffeting",
-                                                "drag_quasi_static", "drag_self_excited", "drag_buffeting",
-                                                "effective_angle"};
-const std::vector<std::string> kMotionChannels = {"h", "alpha", "hdot", "alphadot"};
-const std::vector<std::string> kGustChannels = {"u", "w"};
-
+// A point's columns: where it is, then the channels of a summary (section_summary.hpp), then the
+// range of the ranged ones.
 std::vector<std::string> columns(const std::vector<std::string>& channels, std::size_t ranged) {
     std::vector<std::string> c{"section", "time", "step", "samples"};
     c.insert(c.end(), channels.begin(), channels.end());
@@ -65,9 +59,9 @@ void write_strings(JsonWriter& j, const std::vector<std::string>& v) {
 }
 }  // namespace
 
-std::vector<std::string> load_columns() { return columns(kLoadChannels, windloads_SUMMARY_LOAD_RANGED); }
-std::vector<std::string> motion_columns() { return columns(kMotionChannels, windloads_SUMMARY_MOTION_RANGED); }
-std::vector<std::string> gust_columns() { return columns(kGustChannels, windloads_SUMMARY_GUST_CHANNELS); }
+std::vector<std::string> load_columns() { return columns(summary_load_channels(), windloads_SUMMARY_LOAD_RANGED); }
+std::vector<std::string> motion_columns() { return columns(summary_motion_channels(), windloads_SUMMARY_MOTION_RANGED); }
+std::vector<std::string> gust_columns() { return columns(summary_gust_channels(), windloads_SUMMARY_GUST_CHANNELS); }
 
 MonitorState::MonitorState(SpanLayout layout, double lease, double frame_rate, int nodes_every)
     : layout_(std::move(layout)), frame_rate_(frame_rate), nodes_every_(std::max(1, nodes_every)), nodes_(lease) {
@@ -82,11 +76,15 @@ MonitorState::MonitorState(SpanLayout layout, double lease, double frame_rate, i
     if (!layout_.sections.empty()) reference_section_ = layout_.sections.front().id;
 }
 
-MonitorState::Section* MonitorState::section(int id) {
-    for (auto& s : sections_) {
+const MonitorState::Section* MonitorState::section(int id) const {
+    for (const auto& s : sections_) {
         if (s.layout.id == id) return &s;
     }
     return nullptr;
+}
+
+MonitorState::Section* MonitorState::section(int id) {
+    return const_cast<Section*>(static_cast<const MonitorState*>(this)->section(id));
 }
 
 void MonitorState::summary(const windloads_SectionSummary& p) {
@@ -212,10 +210,7 @@ void MonitorState::write_timing(JsonWriter& j, double now) const {
 }
 
 void MonitorState::write_iterations(JsonWriter& j) const {
-    const Section* ref = nullptr;
-    for (const auto& s : sections_) {
-        if (s.layout.id == reference_section_) ref = &s;
-    }
+    const Section* ref = section(reference_section_);
     windloads_SectionSummary it{};
     it.last_step = -1;
     if (ref && ref->newest) it = *ref->newest;

@@ -87,6 +87,7 @@ private:
         long long summaries = 0, summaries_lost = 0;    // received; missing from the sequence
     };
     Section* section(int id);
+    const Section* section(int id) const;
     enum class PointKind { load, motion, gust };
     void write_points(JsonWriter& j, const char* key, PointKind kind);
     void write_status(JsonWriter& j, double now);

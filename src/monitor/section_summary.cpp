@@ -14,6 +14,24 @@ void copy_to(double (&to)[N], const std::vector<double>& from) {
 }
 }  // namespace
 
+// The order of the arrays committed() fills.
+const std::vector<std::string>& summary_load_channels() {
+    static const std::vector<std::string> names = {"lift", "moment", "drag",
+                                                   "lift_quasi_static", "lift_self_excited", "lift_buffeting",
+                                                   "moment_quasi_static", "moment_self_excited", "moment_buffeting",
+                                                   "drag_quasi_static", "drag_self_excited", "drag_buffeting",
+                                                   "effective_angle"};
+    return names;
+}
+const std::vector<std::string>& summary_motion_channels() {
+    static const std::vector<std::string> names = {"h", "alpha", "hdot", "alphadot"};
+    return names;
+}
+const std::vector<std::string>& summary_gust_channels() {
+    static const std::vector<std::string> names = {"u", "w"};
+    return names;
+}
+
 SectionSummaryBuilder::SectionSummaryBuilder(int section_id)
     : loads_(windloads_SUMMARY_LOAD_CHANNELS, windloads_SUMMARY_LOAD_RANGED),
       motion_(windloads_SUMMARY_MOTION_CHANNELS, windloads_SUMMARY_MOTION_RANGED),
@@ -23,7 +41,7 @@ SectionSummaryBuilder::SectionSummaryBuilder(int section_id)
 }
 
 void SectionSummaryBuilder::committed(const windloads_Load& l, const windloads_Motion& motion, double u, double w) {
-    // The channel order of SUMMARY_LOAD_CHANNELS (the ranged ones first).
+    // The channel order of summary_load_channels() (the ranged ones first).
     const double load[windloads_SUMMARY_LOAD_CHANNELS] = {
         l.lift, l.moment, l.drag,
         l.lift_quasi_static, l.lift_self_excited, l.lift_buffeting,

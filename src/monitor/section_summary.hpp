@@ -13,12 +13,20 @@
 #pragma once
 
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "monitor/decimator.hpp"
 #include "monitor/iteration_stats.hpp"
 #include "windloads.h"
 
 namespace windloads::monitor {
+
+// The names of a summary's channels, in the order of its arrays (load[], motion[], gust[]; the
+// ranged ones first): what a monitor's columns are called.
+const std::vector<std::string>& summary_load_channels();
+const std::vector<std::string>& summary_motion_channels();
+const std::vector<std::string>& summary_gust_channels();
 
 class SectionSummaryBuilder {
 public:

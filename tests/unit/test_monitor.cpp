@@ -158,6 +158,9 @@ TEST(MonitorState, AFrameHoldsOnePointPerSectionWhateverTheStepRate) {
     Span3 span;
     EXPECT_EQ(span.layout.at("sections").size(), 3u);
     EXPECT_EQ(span.layout.at("sections")[1].at("y"), 60.0);
+    EXPECT_EQ(summary_load_channels().size(), static_cast<std::size_t>(windloads_SUMMARY_LOAD_CHANNELS));
+    EXPECT_EQ(summary_motion_channels().size(), static_cast<std::size_t>(windloads_SUMMARY_MOTION_CHANNELS));
+    EXPECT_EQ(summary_gust_channels().size(), static_cast<std::size_t>(windloads_SUMMARY_GUST_CHANNELS));
     const auto lift = span.col("load_columns", "lift");
     const auto lift_min = span.col("load_columns", "lift_min");
     const auto lift_max = span.col("load_columns", "lift_max");
